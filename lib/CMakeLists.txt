@@ -1,0 +1,44 @@
+# cosk::core — the pure algorithm steps. Sources are listed explicitly, one block per stage.
+
+set(COSK_CORE_SOURCES
+  # mesh/
+  src/mesh/measures.cpp
+  src/mesh/topology.cpp
+  src/mesh/laplacian.cpp
+
+  # io/
+
+  # skeleton/
+
+  # descriptors/
+
+  # family/
+
+  # prune/
+
+  # segment/
+
+  # blend/
+
+  # synth/
+  src/synth/polygonize.cpp
+  src/synth/shapes.cpp
+
+  # report/
+
+  # pipeline/
+)
+
+add_library(cosk_core ${COSK_CORE_SOURCES})
+add_library(cosk::core ALIAS cosk_core)
+set_target_properties(cosk_core PROPERTIES EXPORT_NAME core OUTPUT_NAME cosk_core
+                                           POSITION_INDEPENDENT_CODE ON)
+target_include_directories(cosk_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(cosk_core PUBLIC cxx_std_20)
+target_link_libraries(cosk_core
+  PUBLIC Eigen3::Eigen TBB::tbb
+  PRIVATE $<BUILD_INTERFACE:cosk_warnings> range-v3::range-v3 Spectra::Spectra OpenMeshCore
+          embree nanoflann::nanoflann nlohmann_json::nlohmann_json PkgConfig::MAXFLOW)

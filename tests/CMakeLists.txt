@@ -1,0 +1,48 @@
+find_package(GTest REQUIRED CONFIG)
+include(GoogleTest)
+
+# Shared test support: locating ../shared/data, unpacking Princeton categories, fixtures.
+add_library(cosk_test_support STATIC support/test_data.cpp)
+target_include_directories(cosk_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cosk_test_support PUBLIC cosk::cosk GTest::gtest)
+target_compile_definitions(cosk_test_support PRIVATE
+  COSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COSK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# One test executable per stage, so a stage builds and runs alone:
+#   cmake --build build --target test_mesh && ctest --test-dir build -R Mesh
+function(cosk_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE cosk_test_support cosk::cosk GTest::gtest_main cosk_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+endfunction()
+
+cosk_add_test(test_mesh
+  mesh/measures_test.cpp
+  mesh/topology_test.cpp
+  mesh/laplacian_test.cpp
+)
+
+# io
+
+# skeleton
+
+# descriptors
+
+# family
+
+# prune
+
+# segment
+
+# blend
+
+# synth
+cosk_add_test(test_synth
+  synth/polygonize_test.cpp
+)
+
+# graph
+
+# pipeline
+
+# install: a consumer project configured against an install prefix
