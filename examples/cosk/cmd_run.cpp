@@ -1,0 +1,84 @@
+// cosk run INPUT... --parts C --out DIR: the whole co-skeleton pipeline on a family.
+//
+//   meshes --(per shape, parallel)--> skeleton, descriptors, histograms
+//          ==(family barrier)==> clustering ==> pruning, co-segmentation --> DIR/...
+
+#include "command.h"
+
+#include <cosk/io/write_run_outputs.h>
+#include <cosk/pipeline/run_family_sequential.h>
+#include <cosk/pipeline/shape_failure.h>
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+namespace cosk::cli {
+
+namespace {
+
+struct RunOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+  int parts = 0;
+  int threads = 0;
+  std::string method = "mcf";
+  std::uint64_t seed = 1;
+  std::string trace;
+  bool fail_fast = false;
+  double time_budget = 0.0;
+  std::size_t max_faces = 0;
+};
+
+int run(const RunOptions& options) {
+  PipelineParams params;
+  params.method = options.method == "contraction" ? SkeletonMethod::contraction : SkeletonMethod::mcf;
+  params.parts = options.parts;
+  params.seed = options.seed;
+  params.error_policy = options.fail_fast ? ErrorPolicy::fail_fast : ErrorPolicy::skip_shape;
+  params.shape_time_budget = options.time_budget;
+  if (options.max_faces > 0) params.read.max_faces = options.max_faces;
+
+  std::vector<std::filesystem::path> inputs(options.inputs.begin(), options.inputs.end());
+  const auto files = collect_mesh_files(inputs);
+  if (files.empty()) {
+    std::cerr << "cosk run: no mesh files (.off .obj .ply .stl) in the inputs\n";
+    return ExitCode::invalid_input;
+  }
+  const FamilyResult result = run_family_sequential(files, params);
+  for (const ShapeFailure& failure : result.failures) std::cerr << failure_line(failure) << '\n';
+  nlohmann::json extra = {{"threads", options.threads}, {"engine", "sequential"}};
+  write_run_outputs(options.out, result, params, extra);
+  if (result.clustering.parts_suggested)
+    std::cerr << "cosk run: --parts not given; using C = " << result.clustering.parts
+              << " suggested by the eigengap\n";
+  std::cout << "cosk run: " << result.shapes.size() << " shapes done, " << result.failures.size()
+            << " failed, C = " << result.clustering.parts << ", results in " << options.out << "\n";
+  return result.failures.empty() ? ExitCode::ok : ExitCode::invalid_input;
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, Action& selected) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand("run", "co-skeletons, co-segmentation and report for a family");
+  sub->add_option("inputs", options->inputs, "mesh files or folders of them (OFF, OBJ, PLY, STL)")
+      ->required();
+  sub->add_option("--out", options->out, "output folder")->required();
+  sub->add_option("--parts", options->parts, "number of parts C (default: suggested by the eigengap)")
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--method", options->method, "skeletoniser")
+      ->check(CLI::IsMember({"mcf", "contraction"}));
+  sub->add_option("--seed", options->seed, "seed of the randomised steps (k-means)");
+  sub->add_option("--trace", options->trace, "write a Chrome trace-event JSON of the run");
+  sub->add_flag("--fail-fast", options->fail_fast, "stop at the first failing shape");
+  sub->add_option("--time-budget", options->time_budget, "seconds per shape (0: unlimited)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-faces", options->max_faces, "largest accepted mesh, in faces");
+  add_threads_option(*sub, options->threads);
+  sub->callback([options, &selected] {
+    selected = [options] { return with_threads(options->threads, [&] { return run(*options); }); };
+  });
+}
+
+}  // namespace cosk::cli
