@@ -5,12 +5,17 @@
 
 #include "command.h"
 
+#include <cosk/graph/run_family_pipeline.h>
+#include <cosk/graph/trace.h>
 #include <cosk/io/write_run_outputs.h>
 #include <cosk/pipeline/run_family_sequential.h>
 #include <cosk/pipeline/shape_failure.h>
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 
 namespace cosk::cli {
@@ -28,7 +33,16 @@ struct RunOptions {
   bool fail_fast = false;
   double time_budget = 0.0;
   std::size_t max_faces = 0;
+  int max_in_flight = 0;
+  std::string engine = "graph";
 };
+
+// Draws "cosk run: analysed 7/20, finished 3/20, failed 1" on one terminal line.
+void draw_progress(const Progress& p) {
+  std::fprintf(stderr, "\rcosk run: analysed %d/%d, finished %d/%d, failed %d ", p.analysed, p.total,
+               p.finished, p.total, p.failed);
+  std::fflush(stderr);
+}
 
 int run(const RunOptions& options) {
   PipelineParams params;
@@ -45,10 +59,26 @@ int run(const RunOptions& options) {
     std::cerr << "cosk run: no mesh files (.off .obj .ply .stl) in the inputs\n";
     return ExitCode::invalid_input;
   }
-  const FamilyResult result = run_family_sequential(files, params);
+  const std::filesystem::path out = options.out;
+  FamilyResult result;
+  Tracer tracer;
+  if (options.engine == "sequential") {
+    result = run_family_sequential(files, params);
+    for (const ShapeOutcome& shape : result.shapes) write_shape_outputs(out, shape);
+  } else {
+    GraphOptions graph{.threads = options.threads,
+                       .max_in_flight = options.max_in_flight,
+                       .retain_meshes = false,  // outputs are written as shapes finish
+                       .tracer = options.trace.empty() ? nullptr : &tracer};
+    graph.on_shape_done = [&out](const ShapeOutcome& shape) { write_shape_outputs(out, shape); };
+    if (isatty(STDERR_FILENO)) graph.on_progress = draw_progress;
+    result = run_family_pipeline(files, params, graph);
+    if (graph.on_progress) std::fputc('\n', stderr);
+  }
   for (const ShapeFailure& failure : result.failures) std::cerr << failure_line(failure) << '\n';
-  nlohmann::json extra = {{"threads", options.threads}, {"engine", "sequential"}};
-  write_run_outputs(options.out, result, params, extra);
+  nlohmann::json extra = {{"engine", options.engine}};
+  write_family_json(out, result, params, extra);
+  if (!options.trace.empty()) tracer.write(options.trace);
   if (result.clustering.parts_suggested)
     std::cerr << "cosk run: --parts not given; using C = " << result.clustering.parts
               << " suggested by the eigengap\n";
@@ -75,6 +105,11 @@ void register_run(CLI::App& app, Action& selected) {
   sub->add_option("--time-budget", options->time_budget, "seconds per shape (0: unlimited)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-faces", options->max_faces, "largest accepted mesh, in faces");
+  sub->add_option("--max-in-flight", options->max_in_flight,
+                  "shapes in their per-shape stages at once (0: unbounded)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--engine", options->engine, "flow graph, or the sequential reference")
+      ->check(CLI::IsMember({"graph", "sequential"}));
   add_threads_option(*sub, options->threads);
   sub->callback([options, &selected] {
     selected = [options] { return with_threads(options->threads, [&] { return run(*options); }); };

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 
@@ -120,11 +121,12 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
   result.expected_shapes = total;
   const StageRunner stage(params, options);
 
-  // State owned by the serial nodes (gather, done); never touched concurrently.
+  // Written by the two serial nodes (gather, done), which may run at the same time: guarded.
+  std::mutex bookkeeping;
   std::vector<std::optional<Token>> finished(static_cast<size_t>(total));
   std::vector<ShapeFailure> failures;
   Progress progress{.total = total};
-  auto report = [&] {
+  auto report = [&] {  // called with `bookkeeping` held, so callbacks never overlap
     if (options.on_progress) options.on_progress(progress);
   };
 
@@ -228,6 +230,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
     int arrivals = 0;
     using GatherNode = flow::multifunction_node<Token, std::tuple<Family, flow::continue_msg>>;
     GatherNode gather(g, flow::serial, [&](Token t, GatherNode::output_ports_type& ports) {
+      std::unique_lock lock(bookkeeping);
       ++arrivals;
       ++progress.analysed;
       merge_seconds(result.stage_seconds, t.seconds);
@@ -243,6 +246,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
         arrived[static_cast<size_t>(t.index)] = std::move(t);
       }
       report();
+      lock.unlock();
       std::get<1>(ports).try_put(flow::continue_msg());  // frees a front slot
       if (arrivals == total) {
         Family family;
@@ -313,6 +317,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
           }));
     using DoneNode = flow::multifunction_node<Token, std::tuple<flow::continue_msg>>;
     DoneNode done(g, flow::serial, [&](Token t, DoneNode::output_ports_type& ports) {
+      std::unique_lock lock(bookkeeping);
       merge_seconds(result.stage_seconds, t.seconds);
       t.seconds.clear();
       ++progress.finished;
@@ -336,6 +341,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
         }
       }
       report();
+      lock.unlock();
       std::get<0>(ports).try_put(flow::continue_msg());  // frees a back slot
     });
 
@@ -379,10 +385,16 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
     source.activate();
     g.wait_for_all();
 
-    // Shapes never started (cancelled at the source) are failures too.
-    for (int i = next; i < total; ++i)
-      failures.push_back(*StageRunner::cancelled_failure(files[static_cast<size_t>(i)], "read"));
   });
+
+  // After a cancellation, shapes never started or stopped at the barrier are failures too.
+  std::set<fs::path> failed;
+  for (const ShapeFailure& f : failures) failed.insert(f.path);
+  for (int i = 0; i < total; ++i) {
+    const fs::path& path = files[static_cast<size_t>(i)];
+    if (!finished[static_cast<size_t>(i)] && !failed.count(path))
+      failures.push_back(*StageRunner::cancelled_failure(path, "barrier"));
+  }
 
   for (auto& slot : finished)
     if (slot) result.shapes.push_back(std::move(slot->shape));
