@@ -13,6 +13,7 @@ target_compile_definitions(cosk_test_support PRIVATE
 function(cosk_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE cosk_test_support cosk::cosk GTest::gtest_main cosk_warnings)
+  target_compile_definitions(${name} PRIVATE COSK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 
@@ -42,7 +43,13 @@ cosk_add_test(test_synth
 )
 
 # graph
+cosk_add_test(test_graph
+  graph/run_family_pipeline_test.cpp
+)
 
 # pipeline
+cosk_add_test(test_pipeline
+  pipeline/run_family_test.cpp
+)
 
 # install: a consumer project configured against an install prefix
