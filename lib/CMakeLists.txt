@@ -7,6 +7,8 @@ set(COSK_CORE_SOURCES
   src/mesh/laplacian.cpp
 
   # io/
+  src/io/write_mesh.cpp
+  src/io/segmentation_io.cpp
 
   # skeleton/
 
@@ -23,6 +25,8 @@ set(COSK_CORE_SOURCES
   # synth/
   src/synth/polygonize.cpp
   src/synth/shapes.cpp
+  src/synth/synth_family.cpp
+  src/synth/detail/part_model.cpp
 
   # report/
 
