@@ -39,6 +39,7 @@ cosk_add_test(test_mesh
 # synth
 cosk_add_test(test_synth
   synth/polygonize_test.cpp
+  synth/synth_family_test.cpp
 )
 
 # graph
