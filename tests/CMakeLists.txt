@@ -23,6 +23,10 @@ cosk_add_test(test_mesh
 )
 
 # io
+cosk_add_test(test_io_write
+  io/write_mesh_test.cpp
+  io/segmentation_io_test.cpp
+)
 
 # skeleton
 

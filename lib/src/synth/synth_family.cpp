@@ -208,7 +208,7 @@ double default_cell_size(SynthFamily family) {
   switch (family) {
     case SynthFamily::quadruped: return 0.05;
     case SynthFamily::humanoid: return 0.035;
-    case SynthFamily::octopus: return 0.05;
+    case SynthFamily::octopus: return 0.053;
   }
   return 0.03;
 }
