@@ -51,3 +51,15 @@ cosk_add_test(test_synth
 # pipeline
 
 # install: a consumer project configured against an install prefix
+# Needs every installed target built (run it after a full build, as ctest normally is).
+add_test(NAME Install.FindPackageConsumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_TYPE=$<CONFIG>
+    -DSANITIZE=${COSK_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(Install.FindPackageConsumer PROPERTIES TIMEOUT 900)

@@ -5,6 +5,9 @@
 #include <cosk/core/errors.h>
 #include <cosk/core/types.h>
 
+#include <cosk/io/segmentation_io.h>
+#include <cosk/io/write_mesh.h>
+
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/topology.h>
@@ -12,3 +15,4 @@
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>
+#include <cosk/synth/synth_family.h>
