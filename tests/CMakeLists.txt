@@ -45,6 +45,12 @@ cosk_add_test(test_synth
   synth/polygonize_test.cpp
   synth/synth_family_test.cpp
 )
+if(TARGET cosk_cli)
+  add_test(NAME Synth.CommandLine
+    COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-synth
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/synth/cli_synth_test.cmake)
+endif()
 
 # graph
 

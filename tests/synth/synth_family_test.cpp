@@ -177,3 +177,17 @@ TEST(SynthFamily, FamilyNamesRoundTrip) {
   EXPECT_FALSE(synth_family_from_string("cat"));
   EXPECT_FALSE(synth_family_from_string(""));
 }
+
+TEST(SynthFamily, RedrawsADrawWhoseSurfaceIsNotOneGenusZeroComponent) {
+  // With seed 11 and wide variation, the first draw of quadruped_02 is rejected (measured); the
+  // member then comes from a later draw of its stream, and is valid.
+  const SynthFamilyParams params{.family = SynthFamily::quadruped, .count = 3, .seed = 11,
+                                 .variation = 1.5};
+  EXPECT_THROW(synth_family({.family = params.family, .count = params.count, .seed = params.seed,
+                             .variation = params.variation, .max_attempts = 1}),
+               SolverError);
+  const auto shapes = synth_family(params);
+  ASSERT_EQ(shapes.size(), 3u);
+  EXPECT_EQ(component_count(shapes[2].mesh), 1);
+  EXPECT_EQ(euler_characteristic(shapes[2].mesh), 2);
+}

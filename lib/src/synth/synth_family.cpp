@@ -294,9 +294,9 @@ std::vector<SynthShape> synth_family(const SynthFamilyParams& params) {
                        std::to_string(params.count));
   if (!(params.variation >= 0 && params.variation <= 1.5))
     throw InvalidInput("synth_family: variation must be in [0, 1.5]");
-  if (!(params.cell_size >= 0) || (params.cell_size > 0 && (params.cell_size < 0.005 ||
-                                                            params.cell_size > 0.05)))
-    throw InvalidInput("synth_family: cell_size must be 0 (default) or in [0.005, 0.05]");
+  if (!(params.cell_size >= 0) || (params.cell_size > 0 && (params.cell_size < 0.01 ||
+                                                            params.cell_size > 0.08)))
+    throw InvalidInput("synth_family: cell_size must be 0 (default) or in [0.01, 0.08]");
   if (params.max_attempts < 1) throw InvalidInput("synth_family: max_attempts must be >= 1");
   if (params.smoothing_iterations < 0)
     throw InvalidInput("synth_family: smoothing_iterations must be >= 0");

@@ -42,7 +42,7 @@ struct SynthFamilyParams {
                                   ///< the documented ranges; at most 1.5)
   double cell_size = 0.0;         ///< polygonisation grid spacing in model units (a quadruped's
                                   ///< torso is ~2 long, a humanoid ~2 tall); 0: family default
-                                  ///< giving 5k-30k faces
+                                  ///< giving 5k-30k faces; else in [0.01, 0.08]
   int smoothing_iterations = 4;   ///< tangential smoothing steps with reprojection onto the
                                   ///< implicit surface (triangle quality); 0: raw polygoniser output
   int max_attempts = 8;           ///< draws per member before giving up when a draw is not one
