@@ -24,6 +24,10 @@ cosk_add_test(test_mesh
 )
 
 # io
+cosk_add_test(test_io_write
+  io/write_mesh_test.cpp
+  io/segmentation_io_test.cpp
+)
 
 # skeleton
 
@@ -40,7 +44,14 @@ cosk_add_test(test_mesh
 # synth
 cosk_add_test(test_synth
   synth/polygonize_test.cpp
+  synth/synth_family_test.cpp
 )
+if(TARGET cosk_cli)
+  add_test(NAME Synth.CommandLine
+    COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-synth
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/synth/cli_synth_test.cmake)
+endif()
 
 # graph
 cosk_add_test(test_graph
@@ -53,3 +64,15 @@ cosk_add_test(test_pipeline
 )
 
 # install: a consumer project configured against an install prefix
+# Needs every installed target built (run it after a full build, as ctest normally is).
+add_test(NAME Install.FindPackageConsumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_TYPE=$<CONFIG>
+    -DSANITIZE=${COSK_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(Install.FindPackageConsumer PROPERTIES TIMEOUT 900)
