@@ -5,8 +5,17 @@ set(COSK_CORE_SOURCES
   src/mesh/measures.cpp
   src/mesh/topology.cpp
   src/mesh/laplacian.cpp
+  src/mesh/validate_mesh.cpp
+  src/mesh/mesh_info.cpp
+  src/mesh/detail/surface.cpp
 
   # io/
+  src/io/read_mesh.cpp
+  src/io/detail/mesh_reader.cpp
+  src/io/detail/read_off.cpp
+  src/io/detail/read_obj.cpp
+  src/io/detail/read_ply.cpp
+  src/io/detail/read_stl.cpp
 
   # skeleton/
 
