@@ -3,6 +3,8 @@
 
 #include "io/detail/mesh_reader.h"
 
+#include <algorithm>
+
 namespace cosk::io_detail {
 
 namespace {
@@ -77,24 +79,23 @@ Mesh read_off(std::string_view bytes, const Context& ctx) {
              std::to_string(ctx.params.max_faces));
   if (nf == 0) ctx.fail("no faces (the header declares 0 faces)");
   if (nv == 0) ctx.fail("no vertices (the header declares 0 vertices)");
-  // Shortest records: "0 0 0\n" and "3 0 1 2\n".
-  const std::int64_t least = 6 * nv + 8 * nf - 1;
-  if (static_cast<std::int64_t>(lines.remaining()) < least)
-    ctx.fail("truncated: the header declares " + counts_text(nv, nf) + ", which needs at least " +
-             std::to_string(least) + " bytes, but only " + std::to_string(lines.remaining()) +
-             " follow");
-
   Soup soup;
-  soup.xyz.reserve(static_cast<std::size_t>(3 * nv));
-  soup.tri.reserve(static_cast<std::size_t>(3 * nf));
+  // Reserve no more than the bytes left can hold ("0 0 0\n", "3 0 1 2\n"): a lying header
+  // fails below with the exact record that is missing, without a large allocation.
+  const auto left = static_cast<std::int64_t>(lines.remaining());
+  soup.xyz.reserve(static_cast<std::size_t>(3 * std::min(nv, left / 6 + 1)));
+  soup.tri.reserve(static_cast<std::size_t>(3 * std::min(nf, left / 8 + 1)));
   for (std::int64_t v = 0; v < nv; ++v) {
     if (!next_content_line(lines, line))
       ctx.fail("truncated: expected " + std::to_string(nv) + " vertices, found " + std::to_string(v));
     Tokens t(line);
     double xyz[3];
     for (double& c : xyz) {
-      if (!t.next(token))
+      if (!t.next(token)) {
+        if (lines.remaining() == 0)
+          ctx.fail("truncated: the file ends inside vertex " + std::to_string(v) + " of " + std::to_string(nv));
         ctx.fail_line(lines.number(), "vertex " + std::to_string(v) + " has fewer than 3 coordinates");
+      }
       if (!parse_double(token, c))
         ctx.fail_line(lines.number(), "bad coordinate " + quote(token) + " in vertex " + std::to_string(v));
     }

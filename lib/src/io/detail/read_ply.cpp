@@ -5,6 +5,7 @@
 
 #include "io/detail/mesh_reader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -219,11 +220,13 @@ Mesh read_ply(std::string_view bytes, const Context& ctx) {
     }
     if (e.name == "vertex" && !vertex) vertex = &e;
     if (e.name == "face" && !face) face = &e;
-    const auto left = static_cast<std::int64_t>(body.size()) - least;
+    // The last ascii token needs no separator: one character of slack.
+    const auto left = static_cast<std::int64_t>(body.size()) + (*format == Format::ascii) - least;
     if (e.count > 0 && (e.count > left || per > left / e.count))
       ctx.fail("truncated or absurd count: element '" + e.name + "' declares " + std::to_string(e.count) +
-               " records, which need at least " + (e.count > left ? "more" : std::to_string(e.count * per)) +
-               " bytes, but the body has " + std::to_string(body.size()));
+               " records, which need at least " +
+               (e.count > left ? std::to_string(e.count) : std::to_string(e.count * per)) +
+               " bytes, but only " + std::to_string(std::max<std::int64_t>(left, 0)) + " are left");
     least += e.count * per;
   }
   if (!vertex) ctx.fail("no vertices (the PLY header has no 'vertex' element)");

@@ -141,7 +141,16 @@ Mesh read_stl(std::string_view bytes, const Context& ctx) {
   if (!binary_size) {
     std::string_view text = skip_bom(bytes);
     while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
-    if (text.substr(0, 5) == "solid") return read_ascii(text, ctx);
+    auto is_text = [](std::string_view s) {
+      return std::all_of(s.begin(), s.end(), [](char ch) {
+        const auto c = static_cast<unsigned char>(ch);
+        return c >= 0x20 ? c != 0x7f : is_space(ch);
+      });
+    };
+    const bool solid = text.substr(0, 5) == "solid";
+    if (solid && is_text(text)) return read_ascii(text, ctx);
+    if (!solid && is_text(bytes.substr(0, 84)))
+      ctx.fail("not an STL file: text that does not start with 'solid'");
     if (size < 84)
       ctx.fail("truncated: " + std::to_string(size) +
                " bytes, shorter than the 84-byte binary STL header (and not ascii 'solid')");
