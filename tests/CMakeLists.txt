@@ -20,9 +20,27 @@ cosk_add_test(test_mesh
   mesh/measures_test.cpp
   mesh/topology_test.cpp
   mesh/laplacian_test.cpp
+  mesh/validate_mesh_test.cpp
+  mesh/mesh_info_test.cpp
 )
 
 # io
+cosk_add_test(test_io
+  io/read_mesh_test.cpp
+  io/bad_corpus_test.cpp
+)
+target_compile_definitions(test_io PRIVATE COSK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(TARGET cosk_cli)
+  # The command line on the corpus: exit 0 and a quiet stderr on good files; exit 3 and exactly
+  # one stderr line naming the file on every bad one.
+  add_test(NAME CliInfo.GoodFilesExitZero
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/good
+                   -DEXPECT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/io/cli_info_check.cmake)
+  add_test(NAME CliInfo.BadFilesExitThree
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/bad
+                   -DEXPECT=3 -P ${CMAKE_CURRENT_SOURCE_DIR}/io/cli_info_check.cmake)
+  set_tests_properties(CliInfo.GoodFilesExitZero CliInfo.BadFilesExitThree PROPERTIES TIMEOUT 120)
+endif()
 
 # skeleton
 
