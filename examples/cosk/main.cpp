@@ -28,6 +28,7 @@ int with_threads(int threads, const std::function<int()>& body) {
 namespace cosk::cli {
 void register_run(CLI::App&, Action&);
 void register_synth(CLI::App& app, Action& selected);
+void register_info(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   for (Registrar add : std::initializer_list<Registrar>{
            register_run,
            register_synth,
+           register_info,
        })
     add(app, selected);
 
