@@ -9,6 +9,8 @@ set(COSK_CORE_SOURCES
   # io/
 
   # skeleton/
+  src/skeleton/collapse_to_graph.cpp
+  src/skeleton/skeleton_topology.cpp
 
   # descriptors/
 

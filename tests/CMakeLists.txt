@@ -25,6 +25,9 @@ cosk_add_test(test_mesh
 # io
 
 # skeleton
+cosk_add_test(test_skeleton
+  skeleton/collapse_to_graph_test.cpp
+)
 
 # descriptors
 

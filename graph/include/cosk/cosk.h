@@ -9,6 +9,9 @@
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/topology.h>
 
+#include <cosk/skeleton/collapse_to_graph.h>
+#include <cosk/skeleton/skeleton_topology.h>
+
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>

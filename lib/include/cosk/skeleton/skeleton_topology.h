@@ -1,0 +1,25 @@
+#pragma once
+/// \file
+/// Combinatorial summary of a skeleton graph: degrees, leaves, branch nodes, components, cycles.
+
+#include <cosk/core/types.h>
+
+namespace cosk {
+
+/// Degrees and counts of a skeleton graph.
+struct SkeletonTopology {
+  Eigen::VectorXi degree;  ///< `#N` number of incident edges of every node
+  int leaves = 0;          ///< nodes of degree 1
+  int joints = 0;          ///< nodes of degree 2
+  int branch_nodes = 0;    ///< nodes of degree >= 3
+  int isolated = 0;        ///< nodes of degree 0
+  int components = 0;      ///< connected components (isolated nodes count as components)
+  int cycles = 0;          ///< independent cycles, E - N + components (first Betti number)
+  bool connected() const { return components == 1; }
+};
+
+/// Degrees, leaf/joint/branch counts, components and cycle count of `skeleton`'s graph.
+/// \throws InvalidInput when an edge refers to a node outside [0, #N) or is a self-loop.
+SkeletonTopology skeleton_topology(const Skeleton& skeleton);
+
+}  // namespace cosk
