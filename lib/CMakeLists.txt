@@ -11,6 +11,8 @@ set(COSK_CORE_SOURCES
   # skeleton/
   src/skeleton/collapse_to_graph.cpp
   src/skeleton/skeleton_topology.cpp
+  src/skeleton/resample_skeleton.cpp
+  src/skeleton/feature_transform.cpp
 
   # descriptors/
 

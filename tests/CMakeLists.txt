@@ -27,6 +27,8 @@ cosk_add_test(test_mesh
 # skeleton
 cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
+  skeleton/resample_skeleton_test.cpp
+  skeleton/feature_transform_test.cpp
 )
 
 # descriptors

@@ -10,6 +10,8 @@
 #include <cosk/mesh/topology.h>
 
 #include <cosk/skeleton/collapse_to_graph.h>
+#include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
 
 #include <cosk/synth/implicit.h>
