@@ -5,6 +5,7 @@ set(COSK_CORE_SOURCES
   src/mesh/measures.cpp
   src/mesh/topology.cpp
   src/mesh/laplacian.cpp
+  src/mesh/points_inside_mesh.cpp
 
   # io/
 
@@ -13,6 +14,7 @@ set(COSK_CORE_SOURCES
   src/skeleton/skeleton_topology.cpp
   src/skeleton/resample_skeleton.cpp
   src/skeleton/feature_transform.cpp
+  src/skeleton/extract_skeleton_contraction.cpp
 
   # descriptors/
 

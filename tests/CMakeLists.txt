@@ -29,6 +29,8 @@ cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
   skeleton/resample_skeleton_test.cpp
   skeleton/feature_transform_test.cpp
+  skeleton/extract_skeleton_contraction_test.cpp
+  mesh/points_inside_mesh_test.cpp
 )
 
 # descriptors

@@ -7,9 +7,11 @@
 
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 
 #include <cosk/skeleton/collapse_to_graph.h>
+#include <cosk/skeleton/extract_skeleton_contraction.h>
 #include <cosk/skeleton/feature_transform.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
