@@ -8,6 +8,7 @@ set(COSK_CORE_SOURCES
   src/mesh/validate_mesh.cpp
   src/mesh/mesh_info.cpp
   src/mesh/detail/surface.cpp
+  src/mesh/points_inside_mesh.cpp
 
   # io/
   src/io/write_mesh.cpp
@@ -20,6 +21,11 @@ set(COSK_CORE_SOURCES
   src/io/detail/read_stl.cpp
 
   # skeleton/
+  src/skeleton/collapse_to_graph.cpp
+  src/skeleton/skeleton_topology.cpp
+  src/skeleton/resample_skeleton.cpp
+  src/skeleton/feature_transform.cpp
+  src/skeleton/extract_skeleton_contraction.cpp
 
   # descriptors/
 

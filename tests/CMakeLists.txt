@@ -48,6 +48,13 @@ if(TARGET cosk_cli)
 endif()
 
 # skeleton
+cosk_add_test(test_skeleton
+  skeleton/collapse_to_graph_test.cpp
+  skeleton/resample_skeleton_test.cpp
+  skeleton/feature_transform_test.cpp
+  skeleton/extract_skeleton_contraction_test.cpp
+  mesh/points_inside_mesh_test.cpp
+)
 
 # descriptors
 

@@ -12,8 +12,15 @@
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/mesh_info.h>
+#include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
+
+#include <cosk/skeleton/collapse_to_graph.h>
+#include <cosk/skeleton/extract_skeleton_contraction.h>
+#include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/resample_skeleton.h>
+#include <cosk/skeleton/skeleton_topology.h>
 
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
