@@ -7,8 +7,12 @@ set(COSK_CORE_SOURCES
   src/mesh/laplacian.cpp
 
   # io/
+  src/io/skeleton_io.cpp
 
   # skeleton/
+  src/skeleton/extract_skeleton_mcf.cpp
+  src/skeleton/detail/contracted_to_graph.cpp
+  src/skeleton/skeletonizer.cpp
 
   # descriptors/
 

@@ -23,8 +23,14 @@ cosk_add_test(test_mesh
 )
 
 # io
+cosk_add_test(test_skeleton_io
+  io/skeleton_io_test.cpp
+)
 
 # skeleton
+cosk_add_test(test_skeleton_mcf
+  skeleton/extract_skeleton_mcf_test.cpp
+)
 
 # descriptors
 

@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// Curve skeleton by mean curvature flow (Tagliasacchi, Alhashim, Olson, Zhang 2012, "Mean
+/// curvature skeletons", Computer Graphics Forum 31(5)).
+
+#include <cosk/core/types.h>
+
+#include <string>
+
+namespace cosk {
+
+/// Parameters of `extract_skeleton_mcf`. Defaults are CGAL's documented defaults. Lengths are
+/// fractions of the input's bounding-box diagonal (the flow runs on a copy scaled to unit
+/// diagonal, so the result is scale-invariant).
+struct McfParams {
+  double omega_h = 0.1;               ///< velocity (quality) weight, dimensionless
+  double omega_p = 0.2;               ///< medial attraction weight, dimensionless
+  double min_edge_length = 0.002;     ///< collapse threshold, fraction of the bbox diagonal
+  double max_triangle_angle = 110.0;  ///< split edges opposite two angles above this, degrees
+  double area_variation = 1e-4;       ///< stop when |area change| / original area is below this
+  int max_iterations = 500;           ///< cap on contraction iterations, count
+  bool medially_centred = true;       ///< attract vertices to their medial points (omega_p > 0)
+  double separation_angle = 30.0;     ///< shrinking-ball denoising: stop when the next touching
+                                      ///< sample is within this angle of the vertex, degrees
+  double max_cosine = 0.999;          ///< corner cosines clamped to [-max, max] before cot, and
+                                      ///< negative cotangents set to 0 (weights stay >= 0)
+  std::string name;                   ///< shape name used in error messages
+};
+
+/// Extracts a curve skeleton by mean curvature flow.
+///
+/// Each iteration solves the implicit step min ||L V'||^2 + w_H^2 ||V' - V||^2 +
+/// w_P^2 ||V' - P||^2 (cotangent Laplacian L of the current mesh, medial points P, sparse normal
+/// equations with Eigen::SimplicialLDLT), then remeshes: edges shorter than `min_edge_length`
+/// collapse to their midpoint, edges opposite two angles above `max_triangle_angle` split at the
+/// projection of the opposite vertex, and vertices whose geodesic disk of radius
+/// `min_edge_length` is no longer a disk (Euler characteristic != 1) become fixed. It stops when
+/// the area changes by less than `area_variation` of the original area, or after
+/// `max_iterations`. The contracted mesh becomes a 1-D graph by collapsing its shortest edges
+/// that still bound a triangle (Au et al. 2008); a node sits at the mean of the contracted
+/// vertices merged into it.
+///
+/// Medial points come from the shrinking-ball method (Ma, Bae, Kobbelt 2012) on the vertices
+/// and face centroids of the input with area-weighted normals, using a kd-tree (nanoflann):
+/// O(n log n), no Delaunay needed, robust on the irregular sampling of Princeton meshes.
+/// Deterministic: every loop runs in index order, parallel parts write per-element results.
+///
+/// \param mesh a closed, oriented, 2-manifold triangle mesh (`validate_mesh` output),
+///        `#V x 3` / `#F x 3`
+/// \return skeleton with `nodes` (`#N x 3`, input coordinates), `edges` (`#E x 2`),
+///         `vertex_to_node` (`#V`, total); `face_to_edge` is left empty (see `feature_transform`)
+/// \throws InvalidInput empty mesh, indices out of range, non-manifold faces, bad params
+/// \throws SolverError a factorisation failed or the flow degenerated (names `params.name`)
+Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& params = {});
+
+}  // namespace cosk
