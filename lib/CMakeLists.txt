@@ -13,6 +13,10 @@ set(COSK_CORE_SOURCES
   src/skeleton/extract_skeleton_mcf.cpp
   src/skeleton/detail/contracted_to_graph.cpp
   src/skeleton/skeletonizer.cpp
+  src/skeleton/collapse_to_graph.cpp
+  src/skeleton/skeleton_topology.cpp
+  src/skeleton/resample_skeleton.cpp
+  src/skeleton/feature_transform.cpp
 
   # descriptors/
 

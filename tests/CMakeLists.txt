@@ -31,6 +31,11 @@ cosk_add_test(test_skeleton_io
 cosk_add_test(test_skeleton_mcf
   skeleton/extract_skeleton_mcf_test.cpp
 )
+cosk_add_test(test_skeleton
+  skeleton/collapse_to_graph_test.cpp
+  skeleton/resample_skeleton_test.cpp
+  skeleton/feature_transform_test.cpp
+)
 
 # descriptors
 
