@@ -20,7 +20,6 @@ set(COSK_CORE_SOURCES
 
   # skeleton/
   src/skeleton/extract_skeleton_mcf.cpp
-  src/skeleton/detail/contracted_to_graph.cpp
   src/skeleton/skeletonizer.cpp
   src/skeleton/collapse_to_graph.cpp
   src/skeleton/skeleton_topology.cpp

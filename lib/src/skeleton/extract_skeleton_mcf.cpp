@@ -3,7 +3,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/mesh/measures.h>
 
-#include "skeleton/detail/contracted_to_graph.h"
+#include <cosk/skeleton/collapse_to_graph.h>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <nanoflann.hpp>
@@ -479,9 +479,10 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
   std::vector<int> compact(s.m.n_vertices(), -1);
   int count = 0;
   for (auto v : s.m.vertices()) compact[static_cast<size_t>(v.idx())] = count++;
-  MatX3d CV(count, 3);
+  Mesh contracted;
+  contracted.V.resize(count, 3);
   for (auto v : s.m.vertices())
-    CV.row(compact[static_cast<size_t>(v.idx())]) = to_eigen(s.m.point(v)).transpose();
+    contracted.V.row(compact[static_cast<size_t>(v.idx())]) = to_eigen(s.m.point(v)).transpose();
   std::vector<std::array<int, 3>> CF;
   for (auto f : s.m.faces()) {
     std::array<int, 3> t{};
@@ -489,7 +490,10 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
     for (auto v : s.m.fv_range(f)) t[static_cast<size_t>(k++)] = compact[static_cast<size_t>(v.idx())];
     CF.push_back(t);
   }
-  const detail::ContractedGraph g = detail::contracted_to_graph(CV, CF);
+  contracted.F.resize(static_cast<Eigen::Index>(CF.size()), 3);
+  for (size_t f = 0; f < CF.size(); ++f)
+    contracted.F.row(static_cast<Eigen::Index>(f)) << CF[f][0], CF[f][1], CF[f][2];
+  const Skeleton g = collapse_to_graph(contracted, {.name = p.name});
   if (g.nodes.rows() < 2 || g.edges.rows() < 1)
     throw SolverError(with_context(p.name, "mean curvature flow: skeleton degenerated to a point"));
 
