@@ -10,3 +10,11 @@ function(cosk_add_bench name)
 endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
+
+# MCF skeleton vs CGAL's (CGAL is optional and used by this benchmark only).
+cosk_add_bench(bench_skeleton skeleton_bench.cpp)
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  target_link_libraries(bench_skeleton PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_skeleton PRIVATE COSK_HAVE_CGAL CGAL_EIGEN3_ENABLED)
+endif()

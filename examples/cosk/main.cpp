@@ -27,6 +27,7 @@ int with_threads(int threads, const std::function<int()>& body) {
 // Each subcommand lives in its own file and registers itself here.
 namespace cosk::cli {
 void register_info(CLI::App& app, Action& selected);
+void register_skeleton(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   Action selected;
   for (Registrar add : std::initializer_list<Registrar>{
            register_info,
+           register_skeleton,
        })
     add(app, selected);
 
