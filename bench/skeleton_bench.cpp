@@ -24,6 +24,7 @@
 
 #ifdef COSK_HAVE_CGAL
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
+#include <CGAL/extract_mean_curvature_flow_skeleton.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #endif
