@@ -13,6 +13,7 @@ set(COSK_CORE_SOURCES
   # io/
   src/io/write_mesh.cpp
   src/io/segmentation_io.cpp
+  src/io/skeleton_io.cpp
   src/io/read_mesh.cpp
   src/io/detail/mesh_reader.cpp
   src/io/detail/read_off.cpp
@@ -21,6 +22,8 @@ set(COSK_CORE_SOURCES
   src/io/detail/read_stl.cpp
 
   # skeleton/
+  src/skeleton/extract_skeleton_mcf.cpp
+  src/skeleton/skeletonizer.cpp
   src/skeleton/collapse_to_graph.cpp
   src/skeleton/skeleton_topology.cpp
   src/skeleton/resample_skeleton.cpp

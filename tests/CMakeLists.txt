@@ -46,8 +46,14 @@ if(TARGET cosk_cli)
                    -DEXPECT=3 -P ${CMAKE_CURRENT_SOURCE_DIR}/io/cli_info_check.cmake)
   set_tests_properties(CliInfo.GoodFilesExitZero CliInfo.BadFilesExitThree PROPERTIES TIMEOUT 120)
 endif()
+cosk_add_test(test_skeleton_io
+  io/skeleton_io_test.cpp
+)
 
 # skeleton
+cosk_add_test(test_skeleton_mcf
+  skeleton/extract_skeleton_mcf_test.cpp
+)
 cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
   skeleton/resample_skeleton_test.cpp

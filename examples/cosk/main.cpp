@@ -29,6 +29,7 @@ namespace cosk::cli {
 void register_run(CLI::App&, Action&);
 void register_synth(CLI::App& app, Action& selected);
 void register_info(CLI::App& app, Action& selected);
+void register_skeleton(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
            register_run,
            register_synth,
            register_info,
+           register_skeleton,
        })
     add(app, selected);
 

@@ -8,6 +8,7 @@
 #include <cosk/io/segmentation_io.h>
 #include <cosk/io/write_mesh.h>
 #include <cosk/io/read_mesh.h>
+#include <cosk/io/skeleton_io.h>
 
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
@@ -18,9 +19,11 @@
 
 #include <cosk/skeleton/collapse_to_graph.h>
 #include <cosk/skeleton/extract_skeleton_contraction.h>
+#include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/feature_transform.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
+#include <cosk/skeleton/skeletonizer.h>
 
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
