@@ -10,7 +10,12 @@ set(COSK_CORE_SOURCES
 
   # skeleton/
 
-  # descriptors/
+  # descriptors/ (geodesics: heat method, AGD, GB, shape context)
+  src/descriptors/heat_geodesics.cpp
+  src/descriptors/detail/geodesic_sampling.cpp
+  src/descriptors/compute_agd.cpp
+  src/descriptors/compute_geodesic_to_base.cpp
+  src/descriptors/compute_shape_context.cpp
 
   # family/
 

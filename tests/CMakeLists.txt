@@ -27,6 +27,12 @@ cosk_add_test(test_mesh
 # skeleton
 
 # descriptors
+cosk_add_test(test_geodesics
+  descriptors/heat_geodesics_test.cpp
+  descriptors/compute_agd_test.cpp
+  descriptors/compute_geodesic_to_base_test.cpp
+  descriptors/compute_shape_context_test.cpp
+)
 
 # family
 

@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// Geodesic distance to the shape's base (Sidi, van Kaick, Kleiman, Zhang & Cohen-Or,
+/// "Unsupervised co-segmentation of a set of shapes via descriptor-space spectral clustering",
+/// SIGGRAPH Asia 2011).
+
+#include <cosk/core/types.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace cosk {
+
+/// How the base of a shape is chosen.
+enum class BaseMode {
+  lowest_along_axis,  ///< vertices within the lowest `base_fraction` of the extent along `axis`
+  geodesic_centre,    ///< orientation-free: vertices within the lowest `base_fraction` of the
+                      ///< AGD range (the geodesic centre and its immediate surroundings)
+};
+
+/// Parameters of `compute_geodesic_to_base`.
+struct GeodesicToBaseParams {
+  BaseMode mode = BaseMode::geodesic_centre;  ///< default: Princeton shapes are not upright
+  Vec3 axis = Vec3::UnitY();   ///< "up" direction for lowest_along_axis (unit-free, normalised)
+  double base_fraction = 0.02;  ///< fraction of the axis extent / AGD range taken as base (0..1)
+  int centre_sample_count = 32;  ///< FPS sources for the AGD that locates the geodesic centre
+  double time_factor = 2.0;     ///< heat-method m in t = m h^2 (dimensionless)
+  std::string name = {};        ///< shape name used in error messages (may be empty)
+};
+
+/// Geodesic distance from every face to the base of the shape, by the heat method from all
+/// base vertices at once; per face the mean of its three vertices. Distances are divided by
+/// sqrt(surface area): invariant to uniform scaling; `geodesic_centre` is also invariant to
+/// rigid motion, `lowest_along_axis` by construction is not.
+/// \param mesh closed triangle mesh, one connected component, `#V x 3` / `#F x 3`
+/// \return `#F` raw GB (un-normalised; in units of sqrt(area)), 0 on the base
+/// \throws InvalidInput on a bad mesh, a zero axis, base_fraction outside [0, 1] or
+///         centre_sample_count < 1
+/// \throws SolverError when the heat method fails
+Eigen::VectorXd compute_geodesic_to_base(const Mesh& mesh, const GeodesicToBaseParams& params = {});
+
+}  // namespace cosk
