@@ -16,6 +16,7 @@ set(COSK_CORE_SOURCES
   src/descriptors/compute_agd.cpp
   src/descriptors/compute_geodesic_to_base.cpp
   src/descriptors/compute_shape_context.cpp
+  src/descriptors/compute_geodesic_descriptors.cpp
 
   # family/
 

@@ -1,1 +1,73 @@
+#include <cosk/core/errors.h>
+#include <cosk/descriptors/compute_geodesic_to_base.h>
+#include <cosk/mesh/measures.h>
+#include <cosk/synth/shapes.h>
+
+#include "descriptors/geodesics_fixtures.h"
+
 #include <gtest/gtest.h>
+
+#include <oneapi/tbb/global_control.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace cosk;
+
+TEST(ComputeGeodesicToBase, ZeroAtTheLowestTipAndLargestAtTheOther) {
+  const double L = 1.0, r = 0.3;
+  const Mesh capsule = make_capsule(L, r, 0.05);
+  const Eigen::VectorXd gb = compute_geodesic_to_base(
+      capsule, {.mode = BaseMode::lowest_along_axis, .axis = Vec3::UnitX()});
+  ASSERT_EQ(gb.size(), capsule.F.rows());
+  const MatX3d c = face_centroids(capsule);
+  const double unit = std::sqrt(surface_area(capsule));
+  for (Eigen::Index f = 0; f < c.rows(); ++f)
+    if (c(f, 0) < -(L + r) + 0.01) {
+      EXPECT_LT(gb(f) * unit, 0.05);
+    }
+  Eigen::Index top = 0;
+  gb.maxCoeff(&top);
+  EXPECT_GT(c(top, 0), L);
+  // The far tip is a meridian away from the base cap (2 % of the extent 2(L + r)): 2L + pi r
+  // minus the cap's arc r acos(1 - 0.02 * 2(L + r) / r).
+  const double exact = 2 * L + std::numbers::pi * r - r * std::acos(1 - 0.02 * 2 * (L + r) / r);
+  EXPECT_NEAR(gb.maxCoeff() * unit, exact, 0.02 * exact);
+}
+
+TEST(ComputeGeodesicToBase, GeodesicCentreBaseIsTheMiddleOfACapsule) {
+  const Mesh capsule = make_capsule(1.0, 0.3, 0.05);
+  const Eigen::VectorXd gb = compute_geodesic_to_base(capsule);
+  const MatX3d c = face_centroids(capsule);
+  Eigen::Index low = 0, high = 0;
+  gb.minCoeff(&low);
+  gb.maxCoeff(&high);
+  EXPECT_LT(std::abs(c(low, 0)), 0.2);
+  EXPECT_GT(std::abs(c(high, 0)), 1.0);
+  EXPECT_GE(gb.minCoeff(), 0.0);
+}
+
+TEST(ComputeGeodesicToBase, IdenticalAtOneAndTwoThreadsAndInvariantToRigidMotion) {
+  const Mesh tripod = make_tripod(1.0, 0.22, 0.07);
+  Eigen::VectorXd one, two;
+  {
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+    one = compute_geodesic_to_base(tripod);
+  }
+  {
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 2);
+    two = compute_geodesic_to_base(tripod);
+  }
+  EXPECT_EQ(one, two);
+  const test::Difference d = test::difference(
+      test::normalised(one), test::normalised(compute_geodesic_to_base(test::moved(tripod))));
+  EXPECT_LE(d.mean, 0.01);
+  EXPECT_LE(d.p99, 0.05);
+}
+
+TEST(ComputeGeodesicToBase, RejectsBadInput) {
+  const Mesh sphere = make_icosphere(1);
+  EXPECT_THROW(compute_geodesic_to_base(sphere, {.axis = Vec3::Zero()}), InvalidInput);
+  EXPECT_THROW(compute_geodesic_to_base(sphere, {.base_fraction = 1.5}), InvalidInput);
+  EXPECT_THROW(compute_geodesic_to_base(sphere, {.centre_sample_count = 0}), InvalidInput);
+}

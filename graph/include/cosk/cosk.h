@@ -5,6 +5,12 @@
 #include <cosk/core/errors.h>
 #include <cosk/core/types.h>
 
+#include <cosk/descriptors/compute_agd.h>
+#include <cosk/descriptors/compute_geodesic_descriptors.h>
+#include <cosk/descriptors/compute_geodesic_to_base.h>
+#include <cosk/descriptors/compute_shape_context.h>
+#include <cosk/descriptors/heat_geodesics.h>
+
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/topology.h>

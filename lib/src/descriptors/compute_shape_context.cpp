@@ -63,7 +63,11 @@ double reduce(const std::vector<double>& hist, int angle_bins, ShapeContextReduc
 
 }  // namespace
 
-Eigen::VectorXd compute_shape_context(const Mesh& mesh, const ShapeContextParams& params) {
+}  // namespace cosk
+
+namespace cosk::detail {
+
+void check_shape_context_params(const ShapeContextParams& params) {
   const std::string& name = params.name;
   if (params.sample_count < 1)
     throw InvalidInput(with_context(name, "SC sample_count must be at least 1"));
@@ -72,18 +76,17 @@ Eigen::VectorXd compute_shape_context(const Mesh& mesh, const ShapeContextParams
   if (!(params.min_radius > 0.0 && params.min_radius < params.max_radius) ||
       !std::isfinite(params.max_radius))
     throw InvalidInput(with_context(name, "SC radii must satisfy 0 < min_radius < max_radius"));
+}
 
-  const HeatGeodesicSolver solver =
-      precompute_heat_geodesics(mesh, {.time_factor = params.time_factor, .name = name});
-  const detail::FarthestPointSample sample =
-      detail::farthest_point_sample(mesh, params.sample_count);
-  // Transposed so one vertex's distances to all samples are contiguous.
-  const Eigen::MatrixXd Dt = detail::distances_from_each(solver, sample.sources).transpose();
+Eigen::VectorXd shape_context_from_distances(const Mesh& mesh, const FarthestPointSample& sample,
+                                             const Eigen::MatrixXd& Dt,
+                                             const ShapeContextParams& params) {
   const Eigen::Index ns = Dt.rows(), nf = mesh.F.rows();
   const MatX3d centroid = face_centroids(mesh);
   const MatX3d normal = face_normals(mesh);
   const Eigen::VectorXd& weight = sample.cell_area;
   const double weight_total = weight.sum();
+  const double surface_scale = std::sqrt(surface_area(mesh));
 
   const int nd = params.distance_bins, na = params.angle_bins;
   const double log_min = std::log(params.min_radius);
@@ -101,7 +104,9 @@ Eigen::VectorXd compute_shape_context(const Mesh& mesh, const ShapeContextParams
             dist[static_cast<size_t>(s)] = (Dt(s, a) + Dt(s, b) + Dt(s, c)) / 3.0;
             mean += weight(s) * dist[static_cast<size_t>(s)];
           }
-          mean = weight_total > 0.0 ? mean / weight_total : 0.0;
+          mean = params.radius_unit == ShapeContextRadius::surface_scale
+                     ? surface_scale
+                     : (weight_total > 0.0 ? mean / weight_total : 0.0);
           std::fill(hist.begin(), hist.end(), 0.0);
           const Vec3 cf = centroid.row(f).transpose(), nrm = normal.row(f).transpose();
           for (Eigen::Index s = 0; s < ns; ++s) {
@@ -123,6 +128,21 @@ Eigen::VectorXd compute_shape_context(const Mesh& mesh, const ShapeContextParams
         }
       });
   return sc;
+}
+
+}  // namespace cosk::detail
+
+namespace cosk {
+
+Eigen::VectorXd compute_shape_context(const Mesh& mesh, const ShapeContextParams& params) {
+  detail::check_shape_context_params(params);
+  const HeatGeodesicSolver solver =
+      precompute_heat_geodesics(mesh, {.time_factor = params.time_factor, .name = params.name});
+  const detail::FarthestPointSample sample =
+      detail::farthest_point_sample(mesh, params.sample_count);
+  // Transposed so one vertex's distances to all samples are contiguous.
+  const Eigen::MatrixXd Dt = detail::distances_from_each(solver, sample.sources).transpose();
+  return detail::shape_context_from_distances(mesh, sample, Dt, params);
 }
 
 }  // namespace cosk

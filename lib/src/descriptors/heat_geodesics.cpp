@@ -63,32 +63,24 @@ HeatGeodesicSolver precompute_heat_geodesics(const Mesh& mesh, const HeatParams&
 
   // Gradient of the hat functions per face: grad phi_i = (N x e_i) / (2A), e_i the side opposite
   // corner i, counter-clockwise. Degenerate faces get a zero gradient.
-  std::vector<Eigen::Triplet<double>> g_triplets, d_triplets;
-  g_triplets.reserve(static_cast<size_t>(nf) * 9);
-  d_triplets.reserve(static_cast<size_t>(nf) * 9);
+  data->F = mesh.F;
+  data->grad_basis.setZero(nf, 9);
+  data->face_area.resize(nf);
   double total_area = 0.0;
   for (Eigen::Index f = 0; f < nf; ++f) {
     const Vec3 p[3] = {mesh.V.row(mesh.F(f, 0)), mesh.V.row(mesh.F(f, 1)),
                        mesh.V.row(mesh.F(f, 2))};
     const Vec3 cross = (p[1] - p[0]).cross(p[2] - p[0]);
     const double twice_area = cross.norm();
+    data->face_area(f) = 0.5 * twice_area;
     total_area += 0.5 * twice_area;
     if (!(twice_area > 0.0)) continue;
     const Vec3 n = cross / twice_area;
     for (int c = 0; c < 3; ++c) {
-      const Vec3 e = p[(c + 2) % 3] - p[(c + 1) % 3];
-      const Vec3 g = n.cross(e) / twice_area;
-      for (int k = 0; k < 3; ++k) {
-        g_triplets.emplace_back(static_cast<int>(3 * f + k), mesh.F(f, c), g(k));
-        // divergence = -G^T A: integrated over the face's area.
-        d_triplets.emplace_back(mesh.F(f, c), static_cast<int>(3 * f + k), -0.5 * twice_area * g(k));
-      }
+      const Vec3 g = n.cross(p[(c + 2) % 3] - p[(c + 1) % 3]) / twice_area;
+      data->grad_basis.block<1, 3>(f, 3 * c) = g.transpose();
     }
   }
-  data->gradient.resize(3 * nf, nv);
-  data->gradient.setFromTriplets(g_triplets.begin(), g_triplets.end());
-  data->divergence.resize(nv, 3 * nf);
-  data->divergence.setFromTriplets(d_triplets.begin(), d_triplets.end());
   if (!(total_area > 0.0)) throw InvalidInput(with_context(name, "mesh has zero area"));
 
   const SpMat L = cotangent_laplacian(mesh);
@@ -140,19 +132,24 @@ Eigen::VectorXd heat_geodesic_distance(const HeatGeodesicSolver& solver,
 
   // 1. Heat flow for time t (one backward Euler step).
   const Eigen::VectorXd u = d->heat.solve(u0);
-  // 2. Normalised negative gradient per face.
-  Eigen::VectorXd X = d->gradient * u;
-  const Eigen::Index nf = X.size() / 3;
+  // 2. Normalised negative gradient X per face, 3. its integrated divergence at the vertices:
+  // div(i) = -sum_f A_f grad phi_i . X_f (so that div(grad phi) = L phi).
+  Eigen::VectorXd div = Eigen::VectorXd::Zero(nv);
+  const Eigen::Index nf = d->F.rows();
   for (Eigen::Index f = 0; f < nf; ++f) {
-    auto g = X.segment<3>(3 * f);
+    const int i0 = d->F(f, 0), i1 = d->F(f, 1), i2 = d->F(f, 2);
+    const auto b = d->grad_basis.row(f);
+    const Vec3 g = u(i0) * b.segment<3>(0).transpose() + u(i1) * b.segment<3>(3).transpose() +
+                   u(i2) * b.segment<3>(6).transpose();
     const double norm = g.norm();
-    if (norm > 0.0 && std::isfinite(norm))
-      g = -g / norm;
-    else
-      g.setZero();
+    if (!(norm > 0.0) || !std::isfinite(norm)) continue;
+    const Vec3 X = -g / norm;
+    const double a = d->face_area(f);
+    div(i0) -= a * b.segment<3>(0).dot(X.transpose());
+    div(i1) -= a * b.segment<3>(3).dot(X.transpose());
+    div(i2) -= a * b.segment<3>(6).dot(X.transpose());
   }
-  // 3. Poisson problem L phi = div X, vertex `pinned` held at 0.
-  const Eigen::VectorXd div = d->divergence * X;
+  // 4. Poisson problem L phi = div X, vertex `pinned` held at 0.
   Eigen::VectorXd rhs(nv - 1);
   for (Eigen::Index v = 0, r = 0; v < nv; ++v)
     if (v != d->pinned) rhs(r++) = -div(v);

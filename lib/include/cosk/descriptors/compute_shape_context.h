@@ -19,6 +19,12 @@ enum class ShapeContextReduction {
   mean_cosine,  ///< histogram mean of cos(angle to the normal), in [-1, 1]
 };
 
+/// The length unit of the shape-context radii.
+enum class ShapeContextRadius {
+  face_mean_distance,  ///< the face's own mean geodesic distance (Belongie et al.'s mean radius)
+  surface_scale,       ///< sqrt(surface area), one unit for the whole shape
+};
+
 /// Parameters of `compute_shape_context`.
 struct ShapeContextParams {
   int sample_count = 128;   ///< farthest-point source vertices standing for "the other surface"
@@ -28,6 +34,7 @@ struct ShapeContextParams {
   double min_radius = 0.125;  ///< inner log-bin edge, as a multiple of the face's mean geodesic
                               ///< distance (dimensionless)
   double max_radius = 2.0;    ///< outer log-bin edge, same unit (dimensionless)
+  ShapeContextRadius radius_unit = ShapeContextRadius::face_mean_distance;  ///< unit of radii
   ShapeContextReduction reduction = ShapeContextReduction::entropy;  ///< histogram -> scalar
   double time_factor = 2.0;  ///< heat-method m in t = m h^2 (dimensionless)
   std::string name = {};     ///< shape name used in error messages (may be empty)

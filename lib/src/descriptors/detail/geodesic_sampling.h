@@ -4,6 +4,8 @@
 // reductions (results independent of the thread count).
 
 #include <cosk/core/types.h>
+#include <cosk/descriptors/compute_geodesic_to_base.h>
+#include <cosk/descriptors/compute_shape_context.h>
 #include <cosk/descriptors/heat_geodesics.h>
 
 #include <Eigen/Core>
@@ -33,5 +35,22 @@ Eigen::VectorXd weighted_row_mean(const Eigen::MatrixXd& D, const Eigen::VectorX
 
 // #F mean of the three vertex values of every face.
 Eigen::VectorXd vertex_to_face_mean(const Mesh& mesh, const Eigen::VectorXd& per_vertex);
+
+// Throws InvalidInput for bad shape-context bins/radii/sample count.
+void check_shape_context_params(const ShapeContextParams& params);
+
+// #F shape context from the distances `Dt` (#sources x #V, row j from sample.sources[j]);
+// ignores params.sample_count and params.time_factor. Parallel over faces.
+Eigen::VectorXd shape_context_from_distances(const Mesh& mesh, const FarthestPointSample& sample,
+                                             const Eigen::MatrixXd& Dt,
+                                             const ShapeContextParams& params);
+
+// Throws InvalidInput for a bad axis / base fraction / centre sample count.
+void check_geodesic_to_base_params(const GeodesicToBaseParams& params);
+
+// Base vertices: lowest `base_fraction` of the extent along `axis`, or of the range of
+// `agd_per_vertex` (used only in geodesic_centre mode).
+std::vector<int> base_vertices(const Mesh& mesh, const GeodesicToBaseParams& params,
+                               const Eigen::VectorXd& agd_per_vertex);
 
 }  // namespace cosk::detail

@@ -15,8 +15,10 @@ struct HeatGeodesicData {
   double t = 0.0;                   // heat time step (length^2)
   double h = 0.0;                   // mean edge length
   std::string name;                 // shape name for messages
-  SpMat gradient;                   // 3#F x #V: rows 3f..3f+2 the gradient on face f
-  SpMat divergence;                 // #V x 3#F: integrated divergence, -G^T A
+  Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> F;  // #F x 3 the mesh's faces
+  // #F x 9: gradients of the hat functions of corners 0, 1, 2 on each face (zero if degenerate)
+  Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor> grad_basis;
+  Eigen::VectorXd face_area;        // #F
   Eigen::SimplicialLDLT<SpMat> heat;     // (M - t L), #V x #V
   Eigen::SimplicialLDLT<SpMat> poisson;  // -L with vertex `pinned` removed, (#V-1) x (#V-1)
   int pinned = 0;                   // the vertex held at 0 in the Poisson solve
