@@ -11,3 +11,9 @@ endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
 cosk_add_bench(bench_geodesics geodesics_bench.cpp)
+# CGAL (optional, benchmarks only): CGAL's sdf_values beside the geodesic descriptors.
+find_package(CGAL QUIET CONFIG)
+if(CGAL_FOUND)
+  target_compile_definitions(bench_geodesics PRIVATE COSK_HAVE_CGAL)
+  target_link_libraries(bench_geodesics PRIVATE CGAL::CGAL)
+endif()
