@@ -32,6 +32,15 @@ Split soft_bin(double x, int bins) {
   return {lo, hi, c - lo};
 }
 
+// acos to within 7e-5 rad (Abramowitz & Stegun 4.4.45), a third of libm's cost; the angle only
+// places a soft bin boundary.
+double fast_acos(double x) {
+  const double a = std::abs(x);
+  const double r =
+      std::sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  return x >= 0.0 ? r : std::numbers::pi - r;
+}
+
 double reduce(const std::vector<double>& hist, int angle_bins, ShapeContextReduction reduction) {
   double total = 0.0;
   for (double h : hist) total += h;
@@ -116,7 +125,7 @@ Eigen::VectorXd shape_context_from_distances(const Mesh& mesh, const FarthestPoi
             const Vec3 dir = mesh.V.row(sample.sources[static_cast<size_t>(s)]).transpose() - cf;
             const double len = dir.norm();
             const double cosine = len > 0.0 ? std::clamp(nrm.dot(dir) / len, -1.0, 1.0) : 0.0;
-            const double y = std::acos(cosine) / std::numbers::pi * na;
+            const double y = fast_acos(cosine) / std::numbers::pi * na;
             const Split bx = soft_bin(x, nd), by = soft_bin(y, na);
             const double w = weight(s);
             hist[static_cast<size_t>(bx.lo * na + by.lo)] += w * (1 - bx.w_hi) * (1 - by.w_hi);

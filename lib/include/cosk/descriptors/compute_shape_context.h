@@ -12,7 +12,11 @@
 
 namespace cosk {
 
-/// How the per-face shape-context histogram is reduced to one number.
+/// How the per-face shape-context histogram is reduced to one number. Measured share of per-face
+/// variance explained by Princeton segmentations (face-mean radii; Human 1 / Human 16 / FourLeg
+/// 381 / Teddy 167 / Ant 84 / Plier 201 / Airplane 72): entropy .40 .43 .14 .09 .21 .01 .27,
+/// peak .22 .42 .17 .19 .33 .01 .14, mean_cosine .08 .10 .23 .11 .10 .00 .05. Entropy is the
+/// default: best on average and bounded in [0, 1].
 enum class ShapeContextReduction {
   entropy,      ///< normalised Shannon entropy of the histogram, in [0, 1] (default)
   peak,         ///< mass of the fullest bin, in [1/bins, 1]
