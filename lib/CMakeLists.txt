@@ -30,7 +30,13 @@ set(COSK_CORE_SOURCES
   src/skeleton/feature_transform.cpp
   src/skeleton/extract_skeleton_contraction.cpp
 
-  # descriptors/
+  # descriptors/ (geodesics: heat method, AGD, GB, shape context)
+  src/descriptors/heat_geodesics.cpp
+  src/descriptors/detail/geodesic_sampling.cpp
+  src/descriptors/compute_agd.cpp
+  src/descriptors/compute_geodesic_to_base.cpp
+  src/descriptors/compute_shape_context.cpp
+  src/descriptors/compute_geodesic_descriptors.cpp
 
   # family/
 

@@ -9,6 +9,11 @@
 #include <cosk/io/write_mesh.h>
 #include <cosk/io/read_mesh.h>
 #include <cosk/io/skeleton_io.h>
+#include <cosk/descriptors/compute_agd.h>
+#include <cosk/descriptors/compute_geodesic_descriptors.h>
+#include <cosk/descriptors/compute_geodesic_to_base.h>
+#include <cosk/descriptors/compute_shape_context.h>
+#include <cosk/descriptors/heat_geodesics.h>
 
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
