@@ -11,6 +11,11 @@ set(COSK_CORE_SOURCES
   # skeleton/
 
   # descriptors/
+  src/descriptors/compute_sdf.cpp
+  src/descriptors/compute_conformal_factor.cpp
+  src/descriptors/normalize_descriptor.cpp
+  src/descriptors/edge_histograms.cpp
+  src/descriptors/emd.cpp
 
   # family/
 

@@ -27,6 +27,13 @@ cosk_add_test(test_mesh
 # skeleton
 
 # descriptors
+cosk_add_test(test_descriptors
+  descriptors/compute_sdf_test.cpp
+  descriptors/compute_conformal_factor_test.cpp
+  descriptors/normalize_descriptor_test.cpp
+  descriptors/edge_histograms_test.cpp
+  descriptors/emd_test.cpp
+)
 
 # family
 

@@ -9,6 +9,12 @@
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/topology.h>
 
+#include <cosk/descriptors/compute_conformal_factor.h>
+#include <cosk/descriptors/compute_sdf.h>
+#include <cosk/descriptors/edge_histograms.h>
+#include <cosk/descriptors/emd.h>
+#include <cosk/descriptors/normalize_descriptor.h>
+
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>
