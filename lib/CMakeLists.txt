@@ -10,7 +10,13 @@ set(COSK_CORE_SOURCES
 
   # skeleton/
 
-  # descriptors/
+  # descriptors/ (geodesics: heat method, AGD, GB, shape context)
+  src/descriptors/heat_geodesics.cpp
+  src/descriptors/detail/geodesic_sampling.cpp
+  src/descriptors/compute_agd.cpp
+  src/descriptors/compute_geodesic_to_base.cpp
+  src/descriptors/compute_shape_context.cpp
+  # descriptors/ (SDF, conformal factor, normalisation, histograms, EMD)
   src/descriptors/compute_sdf.cpp
   src/descriptors/compute_conformal_factor.cpp
   src/descriptors/normalize_descriptor.cpp
