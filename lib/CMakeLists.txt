@@ -22,6 +22,7 @@ set(COSK_CORE_SOURCES
   src/descriptors/normalize_descriptor.cpp
   src/descriptors/edge_histograms.cpp
   src/descriptors/emd.cpp
+  src/descriptors/compute_face_descriptors.cpp
 
   # family/
 

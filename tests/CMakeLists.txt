@@ -40,6 +40,7 @@ cosk_add_test(test_descriptors
   descriptors/normalize_descriptor_test.cpp
   descriptors/edge_histograms_test.cpp
   descriptors/emd_test.cpp
+  descriptors/compute_face_descriptors_test.cpp
 )
 
 # family

@@ -12,6 +12,9 @@ namespace fs = std::filesystem;
 namespace cosk::test {
 
 std::optional<fs::path> shared_data_dir() {
+  // COSK_SHARED_DATA overrides the location (e.g. from a git worktree not beside shared/).
+  if (const char* env = std::getenv("COSK_SHARED_DATA"); env && *env && fs::is_directory(env))
+    return fs::path(env);
   const fs::path dir = fs::path(COSK_SOURCE_DIR).parent_path() / "shared" / "data";
   if (fs::is_directory(dir)) return dir;
   return std::nullopt;

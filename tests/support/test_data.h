@@ -9,7 +9,7 @@
 
 namespace cosk::test {
 
-/// `<repo>/../shared/data` when it exists.
+/// `$COSK_SHARED_DATA` when set to a folder, else `<repo>/../shared/data` when it exists.
 std::optional<std::filesystem::path> shared_data_dir();
 
 /// Unpacks `psb/<category>.tar.gz` into the build tree once (atomically, safe under parallel

@@ -10,6 +10,7 @@
 #include <cosk/mesh/topology.h>
 
 #include <cosk/descriptors/compute_conformal_factor.h>
+#include <cosk/descriptors/compute_face_descriptors.h>
 #include <cosk/descriptors/compute_sdf.h>
 #include <cosk/descriptors/edge_histograms.h>
 #include <cosk/descriptors/emd.h>
