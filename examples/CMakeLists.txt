@@ -3,6 +3,7 @@ find_package(CLI11 2 REQUIRED CONFIG)
 # The cosk command-line program: one file per subcommand.
 add_executable(cosk_cli
   cosk/main.cpp
+  cosk/cmd_descriptors.cpp
 )
 set_target_properties(cosk_cli PROPERTIES OUTPUT_NAME cosk RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(cosk_cli PRIVATE cosk::cosk CLI11::CLI11 nlohmann_json::nlohmann_json cosk_warnings)

@@ -41,7 +41,12 @@ cosk_add_test(test_descriptors
   descriptors/edge_histograms_test.cpp
   descriptors/emd_test.cpp
   descriptors/compute_face_descriptors_test.cpp
+  descriptors/cmd_descriptors_test.cpp
 )
+if(TARGET cosk_cli)
+  add_dependencies(test_descriptors cosk_cli)
+  target_compile_definitions(test_descriptors PRIVATE COSK_CLI_PATH="$<TARGET_FILE:cosk_cli>")
+endif()
 
 # family
 

@@ -26,6 +26,7 @@ int with_threads(int threads, const std::function<int()>& body) {
 
 // Each subcommand lives in its own file and registers itself here.
 namespace cosk::cli {
+void register_descriptors(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "cosk 0.1.0");
   Action selected;
   for (Registrar add : std::initializer_list<Registrar>{
+           register_descriptors,
        })
     add(app, selected);
 
