@@ -11,3 +11,11 @@ endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
 cosk_add_bench(bench_geodesics geodesics_bench.cpp)
+
+# Descriptors; CGAL's SDF side by side when CGAL is installed (benchmarks only).
+cosk_add_bench(bench_descriptors descriptors_bench.cpp)
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  target_link_libraries(bench_descriptors PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_descriptors PRIVATE COSK_WITH_CGAL)
+endif()
