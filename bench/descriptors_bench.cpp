@@ -4,6 +4,8 @@
 //   spearman_raw / spearman_post  rank correlation of our raw SDF with CGAL's raw and
 //                                 post-processed SDF (goal >= 0.8)
 //   ours_p99 / cgal_p99 (+ _mean) change of the normalised SDF under a rigid motion + scaling
+//                                 (raw SDF through normalize_descriptor; cgal_post_*: CGAL's
+//                                 own post-processed [0, 1] output)
 //   five_over_cgal                CPU time of all five of ours (1 thread) / CGAL's SDF (goal <= 1)
 //
 //   bench_descriptors --benchmark_filter=Agreement      (needs ../shared/data or $COSK_SHARED_DATA)
@@ -214,6 +216,10 @@ void register_all() {
             const auto [cgal_mean, cgal_p99] =
                 mean_p99(normalize_descriptor(cgal_raw, area),
                          normalize_descriptor(cgal_sdf(sm_moved, false), area_moved));
+            // CGAL's own post-processed output (smoothed, scaled to [0, 1] by CGAL).
+            const auto [post_mean, post_p99] = mean_p99(cgal_post, cgal_sdf(sm_moved, true));
+            state.counters["cgal_post_mean"] = post_mean;
+            state.counters["cgal_post_p99"] = post_p99;
             state.counters["faces"] = faces;
             state.counters["spearman_raw"] = spearman(ours, cgal_raw);
             state.counters["spearman_post"] = spearman(ours, cgal_post);
