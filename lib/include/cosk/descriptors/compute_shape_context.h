@@ -12,11 +12,21 @@
 
 namespace cosk {
 
-/// How the per-face shape-context histogram is reduced to one number.
+/// How the per-face shape-context histogram is reduced to one number. Measured share of per-face
+/// variance explained by Princeton segmentations (face-mean radii; Human 1 / Human 16 / FourLeg
+/// 381 / Teddy 167 / Ant 84 / Plier 201 / Airplane 72): entropy .40 .43 .14 .09 .21 .01 .27,
+/// peak .22 .42 .17 .19 .33 .01 .14, mean_cosine .08 .10 .23 .11 .10 .00 .05. Entropy is the
+/// default: best on average and bounded in [0, 1].
 enum class ShapeContextReduction {
   entropy,      ///< normalised Shannon entropy of the histogram, in [0, 1] (default)
   peak,         ///< mass of the fullest bin, in [1/bins, 1]
   mean_cosine,  ///< histogram mean of cos(angle to the normal), in [-1, 1]
+};
+
+/// The length unit of the shape-context radii.
+enum class ShapeContextRadius {
+  face_mean_distance,  ///< the face's own mean geodesic distance (Belongie et al.'s mean radius)
+  surface_scale,       ///< sqrt(surface area), one unit for the whole shape
 };
 
 /// Parameters of `compute_shape_context`.
@@ -28,6 +38,7 @@ struct ShapeContextParams {
   double min_radius = 0.125;  ///< inner log-bin edge, as a multiple of the face's mean geodesic
                               ///< distance (dimensionless)
   double max_radius = 2.0;    ///< outer log-bin edge, same unit (dimensionless)
+  ShapeContextRadius radius_unit = ShapeContextRadius::face_mean_distance;  ///< unit of radii
   ShapeContextReduction reduction = ShapeContextReduction::entropy;  ///< histogram -> scalar
   double time_factor = 2.0;  ///< heat-method m in t = m h^2 (dimensionless)
   std::string name = {};     ///< shape name used in error messages (may be empty)
