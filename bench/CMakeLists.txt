@@ -24,3 +24,11 @@ if(CGAL_FOUND)
   target_compile_definitions(bench_geodesics PRIVATE COSK_HAVE_CGAL)
   target_link_libraries(bench_geodesics PRIVATE CGAL::CGAL)
 endif()
+
+# Descriptors; CGAL's SDF side by side when CGAL is installed (benchmarks only).
+cosk_add_bench(bench_descriptors descriptors_bench.cpp)
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  target_link_libraries(bench_descriptors PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_descriptors PRIVATE COSK_WITH_CGAL)
+endif()

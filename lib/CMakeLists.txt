@@ -37,6 +37,13 @@ set(COSK_CORE_SOURCES
   src/descriptors/compute_geodesic_to_base.cpp
   src/descriptors/compute_shape_context.cpp
   src/descriptors/compute_geodesic_descriptors.cpp
+  # descriptors/ (SDF, conformal factor, normalisation, histograms, EMD)
+  src/descriptors/compute_sdf.cpp
+  src/descriptors/compute_conformal_factor.cpp
+  src/descriptors/normalize_descriptor.cpp
+  src/descriptors/edge_histograms.cpp
+  src/descriptors/emd.cpp
+  src/descriptors/compute_face_descriptors.cpp
 
   # family/
 

@@ -70,6 +70,20 @@ cosk_add_test(test_geodesics
   descriptors/compute_shape_context_test.cpp
 )
 
+cosk_add_test(test_descriptors
+  descriptors/compute_sdf_test.cpp
+  descriptors/compute_conformal_factor_test.cpp
+  descriptors/normalize_descriptor_test.cpp
+  descriptors/edge_histograms_test.cpp
+  descriptors/emd_test.cpp
+  descriptors/compute_face_descriptors_test.cpp
+  descriptors/cmd_descriptors_test.cpp
+)
+if(TARGET cosk_cli)
+  add_dependencies(test_descriptors cosk_cli)
+  target_compile_definitions(test_descriptors PRIVATE COSK_CLI_PATH="$<TARGET_FILE:cosk_cli>")
+endif()
+
 # family
 
 # prune

@@ -30,6 +30,7 @@ void register_run(CLI::App&, Action&);
 void register_synth(CLI::App& app, Action& selected);
 void register_info(CLI::App& app, Action& selected);
 void register_skeleton(CLI::App& app, Action& selected);
+void register_descriptors(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
            register_synth,
            register_info,
            register_skeleton,
+           register_descriptors,
        })
     add(app, selected);
 

@@ -30,6 +30,13 @@
 #include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/skeleton/skeletonizer.h>
 
+#include <cosk/descriptors/compute_conformal_factor.h>
+#include <cosk/descriptors/compute_face_descriptors.h>
+#include <cosk/descriptors/compute_sdf.h>
+#include <cosk/descriptors/edge_histograms.h>
+#include <cosk/descriptors/emd.h>
+#include <cosk/descriptors/normalize_descriptor.h>
+
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>
