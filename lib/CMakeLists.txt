@@ -13,8 +13,14 @@ set(COSK_CORE_SOURCES
   # descriptors/
 
   # family/
+  src/family/compute_affinities.cpp
+  src/family/aasc.cpp
+  src/family/kmeans.cpp
+  src/family/cluster_family.cpp
 
   # prune/
+  src/prune/prune_semantic.cpp
+  src/prune/prune_skeleton.cpp
 
   # segment/
 

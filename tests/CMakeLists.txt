@@ -29,8 +29,18 @@ cosk_add_test(test_mesh
 # descriptors
 
 # family
+cosk_add_test(test_family
+  family/compute_affinities_test.cpp
+  family/aasc_test.cpp
+  family/kmeans_test.cpp
+  family/cluster_family_test.cpp
+)
 
 # prune
+cosk_add_test(test_prune
+  prune/prune_semantic_test.cpp
+  prune/prune_skeleton_test.cpp
+)
 
 # segment
 

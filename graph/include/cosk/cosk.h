@@ -9,6 +9,14 @@
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/topology.h>
 
+#include <cosk/family/aasc.h>
+#include <cosk/family/cluster_family.h>
+#include <cosk/family/compute_affinities.h>
+#include <cosk/family/kmeans.h>
+
+#include <cosk/prune/prune_semantic.h>
+#include <cosk/prune/prune_skeleton.h>
+
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>

@@ -1,0 +1,67 @@
+// Family clustering (affinities -> AASC -> k-means) on synthetic planted histograms of 2k, 20k
+// and 100k skeleton edges (100 edges per shape, 4 parts, one pure-noise descriptor), and the
+// affinity stage alone, dense vs kNN-sparse at 2k edges. Reports peak resident memory
+// (ru_maxrss, MiB) of the process after each case. Run in Release:
+//   build/bench/bench_family --benchmark_filter=Cluster
+#include <cosk/family/cluster_family.h>
+#include <cosk/family/compute_affinities.h>
+
+#include "../tests/family/planted_histograms.h"
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+namespace {
+
+double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+cosk::test::PlantedFamily family_of(int edges) {
+  return cosk::test::make_planted_family({.shapes = edges / 100, .edges_per_shape = 100,
+                                          .parts = 4, .jitter = 0.04, .noise_descriptor = 2});
+}
+
+void BM_ClusterFamily(benchmark::State& state) {
+  const cosk::test::PlantedFamily fam = family_of(static_cast<int>(state.range(0)));
+  cosk::FamilyClustering fc;
+  for (auto _ : state) {
+    fc = cosk::cluster_family(fam.shapes, {.parts = 4});
+    benchmark::DoNotOptimize(fc.edge_labels.data());
+  }
+  std::vector<int> pred, truth;
+  for (size_t s = 0; s < fam.shapes.size(); ++s)
+    for (Eigen::Index e = 0; e < fc.edge_labels[s].size(); ++e) {
+      pred.push_back(fc.edge_labels[s](e));
+      truth.push_back(fam.truth[s][static_cast<size_t>(e)]);
+    }
+  state.counters["edges"] = static_cast<double>(state.range(0));
+  state.counters["purity"] = cosk::test::purity(pred, truth, 4, 4);
+  state.counters["iterations"] = fc.iterations;
+  state.counters["alpha_noise"] = fc.alpha[2];
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+BENCHMARK(BM_ClusterFamily)
+    ->Arg(2000)
+    ->Arg(20000)
+    ->Arg(100000)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+void BM_Affinities(benchmark::State& state) {
+  const Eigen::MatrixXd rows = cosk::test::stacked_rows(family_of(2000));
+  const int dense_max_rows = state.range(0) != 0 ? 3000 : 0;
+  for (auto _ : state) {
+    const cosk::Affinities A = cosk::compute_affinities(rows, {.dense_max_rows = dense_max_rows});
+    benchmark::DoNotOptimize(A.rows);
+  }
+  state.SetLabel(state.range(0) != 0 ? "dense" : "knn-sparse");
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+BENCHMARK(BM_Affinities)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// The family-wide barrier: consistent part labels for every skeleton edge of every shape.
+
+#include <cosk/core/types.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace cosk {
+
+/// Parameters of `cluster_family`.
+struct ClusterParams {
+  int parts = 0;             ///< C, number of parts; 0 = suggest it from the eigengap
+  int max_parts = 12;        ///< largest C the eigengap may suggest
+  int max_iterations = 20;   ///< AASC iterations (embeddings) at most
+  int kmeans_restarts = 10;  ///< k-means++ restarts
+  std::uint64_t seed = 1;    ///< seed of k-means
+  int dense_max_rows = 3000; ///< edges up to which affinities are dense; above, kNN-sparse
+  int neighbours = 40;       ///< k of the kNN-sparsified affinities
+};
+
+/// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):
+/// `compute_affinities` (EMD + Gaussian, Eq. 1) over the non-empty edges of all shapes in
+/// ShapeId order, `aasc` (Eqs. 2-4), then `kmeans` on the row-normalised embedding.
+/// When `parts == 0`, C is the c in [2, max_parts] with the largest gap lambda_{c+1} - lambda_c
+/// among the smallest eigenvalues of the normalised Laplacian of the uniformly weighted
+/// affinity, and `parts_suggested` is set.
+/// Edges flagged `empty` have no descriptor: they are not clustered, get label -1 and a zero
+/// embedding row (`prune_semantic` gives them a neighbour's label).
+/// \param shapes per shape, in ShapeId order, its edge histograms (all with the same bin count).
+/// \return alpha, the `#E_total x C` embedding, per-shape labels in [0, C) (or -1), C, iterations.
+/// \throws InvalidInput on inconsistent histograms, fewer than 2 non-empty edges, or C larger
+///         than the number of non-empty edges minus one; SolverError when an eigen-solve fails.
+FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
+                                const ClusterParams& params = {});
+
+}  // namespace cosk

@@ -1,0 +1,86 @@
+#include <cosk/core/errors.h>
+#include <cosk/family/aasc.h>
+#include <cosk/family/cluster_family.h>
+#include <cosk/family/compute_affinities.h>
+#include <cosk/family/kmeans.h>
+
+#include <string>
+
+namespace cosk {
+
+FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
+                                const ClusterParams& params) {
+  if (shapes.empty()) throw InvalidInput("cluster_family: no shapes");
+  if (params.parts < 0 || params.max_parts < 2)
+    throw InvalidInput("cluster_family: parts must be >= 0 and max_parts >= 2");
+  const int bins = shapes.front().bins;
+  Eigen::Index total = 0, used = 0;
+  for (size_t s = 0; s < shapes.size(); ++s) {
+    const EdgeHistograms& h = shapes[s];
+    const std::string name = "cluster_family: shape " + std::to_string(s);
+    if (h.bins != bins || h.bins < 1 || h.H.cols() != descriptor_count * bins)
+      throw InvalidInput(name + ": histograms with " + std::to_string(h.H.cols()) +
+                         " columns, expected 5 x " + std::to_string(bins) + " bins");
+    if (h.empty.size() != static_cast<size_t>(h.H.rows()))
+      throw InvalidInput(name + ": empty flags for " + std::to_string(h.empty.size()) +
+                         " edges, histograms for " + std::to_string(h.H.rows()));
+    total += h.H.rows();
+    for (bool e : h.empty) used += e ? 0 : 1;
+  }
+
+  Eigen::MatrixXd rows(used, descriptor_count * bins);
+  Eigen::Index r = 0;
+  for (const EdgeHistograms& h : shapes)
+    for (Eigen::Index e = 0; e < h.H.rows(); ++e)
+      if (!h.empty[static_cast<size_t>(e)]) rows.row(r++) = h.H.row(e);
+
+  const Affinities A = compute_affinities(
+      rows, {.dense_max_rows = params.dense_max_rows, .neighbours = params.neighbours});
+
+  FamilyClustering out;
+  int C = params.parts;
+  if (C == 0) {
+    const int count = static_cast<int>(std::min<Eigen::Index>(params.max_parts + 1, used - 1));
+    if (count < 3)
+      throw InvalidInput("cluster_family: too few edges (" + std::to_string(used) +
+                         ") to suggest a number of parts");
+    const AascResult probe = aasc(A, {.clusters = count, .max_iterations = 1});
+    double best_gap = -1.0;
+    for (int c = 2; c < count; ++c) {
+      const double gap = probe.eigenvalues(c) - probe.eigenvalues(c - 1);
+      if (gap > best_gap) {
+        best_gap = gap;
+        C = c;
+      }
+    }
+    out.parts_suggested = true;
+  }
+  if (C >= used)
+    throw InvalidInput("cluster_family: " + std::to_string(C) + " parts but only " +
+                       std::to_string(used) + " non-empty edges");
+
+  const AascResult embedding = aasc(A, {.clusters = C, .max_iterations = params.max_iterations});
+  const KMeansResult km = kmeans(embedding.F, {.clusters = C,
+                                               .restarts = params.kmeans_restarts,
+                                               .seed = params.seed});
+
+  out.alpha = embedding.alpha;
+  out.parts = C;
+  out.iterations = embedding.iterations;
+  out.embedding = Eigen::MatrixXd::Zero(total, C);
+  out.edge_labels.reserve(shapes.size());
+  Eigen::Index row = 0, global = 0;
+  for (const EdgeHistograms& h : shapes) {
+    Eigen::VectorXi labels = Eigen::VectorXi::Constant(h.H.rows(), -1);
+    for (Eigen::Index e = 0; e < h.H.rows(); ++e, ++global) {
+      if (h.empty[static_cast<size_t>(e)]) continue;
+      labels(e) = km.labels(row);
+      out.embedding.row(global) = embedding.F.row(row);
+      ++row;
+    }
+    out.edge_labels.push_back(std::move(labels));
+  }
+  return out;
+}
+
+}  // namespace cosk

@@ -1,0 +1,184 @@
+#include <cosk/core/errors.h>
+#include <cosk/family/compute_affinities.h>
+
+#include "family/detail/emd.h"
+
+#include <nanoflann.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace cosk {
+namespace {
+
+// Row-major `m x bins` block of scaled cumulative histograms of one descriptor, read by nanoflann.
+struct CumulativeBlock {
+  std::vector<double> data;
+  int rows = 0;
+  int bins = 0;
+
+  [[nodiscard]] size_t kdtree_get_point_count() const { return static_cast<size_t>(rows); }
+  [[nodiscard]] double kdtree_get_pt(size_t idx, size_t dim) const {
+    return data[idx * static_cast<size_t>(bins) + dim];
+  }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox& /*bb*/) const {
+    return false;
+  }
+  [[nodiscard]] const double* row(int r) const {
+    return data.data() + static_cast<size_t>(r) * static_cast<size_t>(bins);
+  }
+};
+
+void check_input(const Eigen::MatrixXd& H, const AffinityParams& params) {
+  if (H.rows() < 2)
+    throw InvalidInput("compute_affinities: need at least 2 edges, got " +
+                       std::to_string(H.rows()));
+  if (H.cols() == 0 || H.cols() % descriptor_count != 0)
+    throw InvalidInput("compute_affinities: " + std::to_string(H.cols()) +
+                       " histogram columns is not a positive multiple of 5");
+  if (params.dense_max_rows < 0 || params.neighbours < 1)
+    throw InvalidInput("compute_affinities: dense_max_rows must be >= 0 and neighbours >= 1");
+  const Eigen::Index bins = H.cols() / descriptor_count;
+  for (Eigen::Index r = 0; r < H.rows(); ++r) {
+    for (int k = 0; k < descriptor_count; ++k) {
+      double sum = 0.0;
+      for (Eigen::Index b = 0; b < bins; ++b) {
+        const double v = H(r, k * bins + b);
+        if (!std::isfinite(v) || v < 0.0)
+          throw InvalidInput("compute_affinities: row " + std::to_string(r) + ", descriptor " +
+                             descriptor_names[k] + ": negative or non-finite histogram value");
+        sum += v;
+      }
+      if (std::abs(sum - 1.0) > 1e-6)
+        throw InvalidInput("compute_affinities: row " + std::to_string(r) + ", descriptor " +
+                           descriptor_names[k] + ": histogram sums to " + std::to_string(sum) +
+                           ", not 1 (empty edges must be left out)");
+    }
+  }
+}
+
+// Mean of |x_a - x_b| summed over the block's columns, over all pairs a < b: exact, by sorting.
+double mean_pairwise_l1(const CumulativeBlock& block) {
+  const size_t m = static_cast<size_t>(block.rows);
+  std::vector<double> column(m);
+  double total = 0.0;
+  for (int j = 0; j < block.bins; ++j) {
+    for (size_t r = 0; r < m; ++r) column[r] = block.data[r * static_cast<size_t>(block.bins) + j];
+    std::sort(column.begin(), column.end());
+    for (size_t i = 0; i < m; ++i)
+      total += column[i] * (2.0 * static_cast<double>(i) - static_cast<double>(m - 1));
+  }
+  return total / (0.5 * static_cast<double>(m) * static_cast<double>(m - 1));
+}
+
+// 1 / (2 sigma^2), or 0 when sigma = 0 (then every distance is 0 and the kernel is 1).
+double kernel_scale(double sigma) { return sigma > 1e-12 ? 1.0 / (2.0 * sigma * sigma) : 0.0; }
+
+Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale) {
+  const int m = block.rows;
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
+  // Column a (contiguous) holds w(., a); each column is computed independently, fully, so the
+  // matrix is exactly symmetric and independent of the thread count.
+  tbb::parallel_for(tbb::blocked_range<int>(0, m), [&](const tbb::blocked_range<int>& range) {
+    for (int a = range.begin(); a < range.end(); ++a) {
+      const double* ca = block.row(a);
+      double* col = W.col(a).data();
+      for (int b = 0; b < m; ++b) {
+        if (b == a) continue;
+        col[b] = std::exp(-detail::emd_from_cumulative(ca, block.row(b), block.bins) * scale);
+      }
+    }
+  });
+  return W;
+}
+
+Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock& block,
+                                                          double scale, int neighbours) {
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<
+      nanoflann::L1_Adaptor<double, CumulativeBlock, double, uint32_t>, CumulativeBlock, -1,
+      uint32_t>;
+  const int m = block.rows;
+  const int k = std::min(neighbours, m - 1);
+  const Tree tree(block.bins, block, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  // neighbour lists per row, filled independently per row
+  std::vector<uint32_t> nn(static_cast<size_t>(m) * static_cast<size_t>(k));
+  tbb::parallel_for(tbb::blocked_range<int>(0, m), [&](const tbb::blocked_range<int>& range) {
+    std::vector<uint32_t> idx(static_cast<size_t>(k) + 1);
+    std::vector<double> dist(static_cast<size_t>(k) + 1);
+    for (int a = range.begin(); a < range.end(); ++a) {
+      const size_t found = tree.knnSearch(block.row(a), static_cast<size_t>(k) + 1, idx.data(),
+                                          dist.data());
+      int written = 0;
+      for (size_t i = 0; i < found && written < k; ++i) {
+        if (static_cast<int>(idx[i]) == a) continue;
+        nn[static_cast<size_t>(a) * static_cast<size_t>(k) + static_cast<size_t>(written++)] =
+            idx[i];
+      }
+      // the query itself may be missing (duplicates at distance 0): take the last one found
+      for (; written < k; ++written)
+        nn[static_cast<size_t>(a) * static_cast<size_t>(k) + static_cast<size_t>(written)] =
+            idx[found - 1];
+    }
+  });
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(nn.size() * 2);
+  for (int a = 0; a < m; ++a) {
+    for (int i = 0; i < k; ++i) {
+      const int b = static_cast<int>(nn[static_cast<size_t>(a) * static_cast<size_t>(k) +
+                                        static_cast<size_t>(i)]);
+      if (b == a) continue;
+      const double w =
+          std::exp(-detail::emd_from_cumulative(block.row(std::min(a, b)),
+                                                block.row(std::max(a, b)), block.bins) *
+                   scale);
+      triplets.emplace_back(a, b, w);
+      triplets.emplace_back(b, a, w);
+    }
+  }
+  Eigen::SparseMatrix<double, Eigen::RowMajor> W(m, m);
+  // duplicates (b in kNN(a) and a in kNN(b)) carry the same value: keep one
+  W.setFromTriplets(triplets.begin(), triplets.end(), [](double x, double) { return x; });
+  W.makeCompressed();
+  return W;
+}
+
+}  // namespace
+
+Affinities compute_affinities(const Eigen::MatrixXd& histograms, const AffinityParams& params) {
+  check_input(histograms, params);
+  const int m = static_cast<int>(histograms.rows());
+  const int bins = static_cast<int>(histograms.cols() / descriptor_count);
+
+  Affinities out;
+  out.rows = m;
+  out.is_sparse = m > params.dense_max_rows;
+  for (int k = 0; k < descriptor_count; ++k) {
+    CumulativeBlock block;
+    block.rows = m;
+    block.bins = bins;
+    block.data.resize(static_cast<size_t>(m) * static_cast<size_t>(bins));
+    const double width = 1.0 / static_cast<double>(bins);
+    for (int r = 0; r < m; ++r) {
+      double acc = 0.0;
+      for (int b = 0; b < bins; ++b) {
+        acc += histograms(r, k * bins + b);
+        block.data[static_cast<size_t>(r) * static_cast<size_t>(bins) + static_cast<size_t>(b)] =
+            acc * width;
+      }
+    }
+    out.sigma[k] = mean_pairwise_l1(block);
+    const double scale = kernel_scale(out.sigma[k]);
+    if (out.is_sparse)
+      out.sparse[k] = knn_affinity(block, scale, params.neighbours);
+    else
+      out.dense[k] = dense_affinity(block, scale);
+  }
+  return out;
+}
+
+}  // namespace cosk

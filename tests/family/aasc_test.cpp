@@ -1,0 +1,99 @@
+#include <cosk/core/errors.h>
+#include <cosk/family/aasc.h>
+#include <cosk/family/kmeans.h>
+
+#include "family/planted_histograms.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+using namespace cosk;
+
+namespace {
+
+struct Planted {
+  Affinities A;
+  std::vector<int> truth;
+};
+
+Planted planted(int noise_descriptor, int dense_max_rows = 3000, double jitter = 0.02) {
+  Planted p;
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 8, .edges_per_shape = 40, .parts = 4, .jitter = jitter,
+       .noise_descriptor = noise_descriptor});
+  p.A = compute_affinities(test::stacked_rows(fam, &p.truth),
+                           {.dense_max_rows = dense_max_rows, .neighbours = 30});
+  return p;
+}
+
+double purity_of(const AascResult& r, const std::vector<int>& truth) {
+  const KMeansResult km = kmeans(r.F, {.clusters = 4});
+  return test::purity(std::vector<int>(km.labels.data(), km.labels.data() + km.labels.size()),
+                      truth, 4, 4);
+}
+
+}  // namespace
+
+TEST(Aasc, RecoversPlantedClustersAndDropsThePureNoiseView) {
+  const Planted p = planted(/*noise_descriptor=*/2);
+  const AascResult r = aasc(p.A, {.clusters = 4});
+  EXPECT_GE(purity_of(r, p.truth), 0.99);
+  double sqrt_sum = 0.0;
+  for (double a : r.alpha) {
+    EXPECT_GE(a, 0.0);
+    sqrt_sum += std::sqrt(a);
+  }
+  EXPECT_NEAR(sqrt_sum, 1.0, 1e-8);
+  EXPECT_LT(r.alpha[2], 0.1 * *std::max_element(r.alpha.begin(), r.alpha.end()));
+  EXPECT_LT(r.alpha[2], 1.0 / 25.0);  // below its uniform start
+  EXPECT_GE(r.iterations, 2);
+}
+
+TEST(Aasc, EmbeddingIsDegreeOrthonormalAndObjectiveDoesNotIncrease) {
+  const Planted p = planted(4);
+  const AascResult first = aasc(p.A, {.clusters = 4, .max_iterations = 1});
+  const AascResult full = aasc(p.A, {.clusters = 4});
+  EXPECT_LE(full.objective, first.objective + 1e-9);
+  Eigen::VectorXd degree = Eigen::VectorXd::Zero(p.A.rows);
+  for (int k = 0; k < descriptor_count; ++k)
+    degree += full.alpha[k] * Eigen::VectorXd(p.A.dense[k].rowwise().sum());
+  const Eigen::MatrixXd G = full.F.transpose() * degree.asDiagonal() * full.F;
+  EXPECT_LT((G - Eigen::MatrixXd::Identity(4, 4)).cwiseAbs().maxCoeff(), 1e-6);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_GE(full.eigenvalues(c), -1e-9);
+    if (c > 0) EXPECT_GE(full.eigenvalues(c), full.eigenvalues(c - 1) - 1e-12);
+  }
+}
+
+TEST(Aasc, SparseAffinitiesRecoverPlantedClustersToo) {
+  const Planted p = planted(2, /*dense_max_rows=*/0);
+  ASSERT_TRUE(p.A.is_sparse);
+  const AascResult r = aasc(p.A, {.clusters = 4});
+  EXPECT_GE(purity_of(r, p.truth), 0.99);
+  EXPECT_LT(r.alpha[2], 1.0 / 25.0);
+}
+
+TEST(Aasc, IdenticalAcrossRunsAndThreadCounts) {
+  const Planted p = planted(2, 3000, 0.05);
+  AascResult one, two, again;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = aasc(p.A, {.clusters = 4});
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = aasc(p.A, {.clusters = 4});
+    again = aasc(p.A, {.clusters = 4});
+  }
+  EXPECT_EQ(one.alpha, two.alpha);
+  EXPECT_EQ(one.F, two.F);
+  EXPECT_EQ(two.F, again.F);
+  EXPECT_EQ(one.iterations, two.iterations);
+}
+
+TEST(Aasc, RejectsBadClusterCounts) {
+  const Planted p = planted(-1);
+  EXPECT_THROW(aasc(p.A, {.clusters = 0}), InvalidInput);
+  EXPECT_THROW(aasc(p.A, {.clusters = p.A.rows}), InvalidInput);
+  EXPECT_THROW(aasc(p.A, {.clusters = 3, .max_iterations = 0}), InvalidInput);
+}

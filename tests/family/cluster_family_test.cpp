@@ -1,0 +1,91 @@
+#include <cosk/core/errors.h>
+#include <cosk/family/cluster_family.h>
+
+#include "family/planted_histograms.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+using namespace cosk;
+
+namespace {
+
+double family_purity(const FamilyClustering& fc, const test::PlantedFamily& fam, int parts) {
+  std::vector<int> pred, truth;
+  for (size_t s = 0; s < fam.shapes.size(); ++s)
+    for (Eigen::Index e = 0; e < fc.edge_labels[s].size(); ++e) {
+      pred.push_back(fc.edge_labels[s](e));
+      truth.push_back(fam.truth[s][static_cast<size_t>(e)]);
+    }
+  return test::purity(pred, truth, fc.parts, parts);
+}
+
+}  // namespace
+
+TEST(ClusterFamily, PlantedPartsAreRecoveredWithHighPurity) {
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 12, .edges_per_shape = 50, .parts = 4, .jitter = 0.04, .noise_descriptor = 1});
+  const FamilyClustering fc = cluster_family(fam.shapes, {.parts = 4});
+  EXPECT_EQ(fc.parts, 4);
+  EXPECT_FALSE(fc.parts_suggested);
+  ASSERT_EQ(fc.edge_labels.size(), fam.shapes.size());
+  EXPECT_GE(family_purity(fc, fam, 4), 0.9);
+  EXPECT_EQ(fc.embedding.rows(), 12 * 50);
+  EXPECT_EQ(fc.embedding.cols(), 4);
+  for (const auto& l : fc.edge_labels) {
+    EXPECT_GE(l.minCoeff(), 0);
+    EXPECT_LT(l.maxCoeff(), 4);
+  }
+}
+
+TEST(ClusterFamily, EmptyEdgesAreLabelledMinusOne) {
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 6, .edges_per_shape = 40, .parts = 3, .empty_fraction = 0.1});
+  const FamilyClustering fc = cluster_family(fam.shapes, {.parts = 3});
+  int empties = 0;
+  for (size_t s = 0; s < fam.shapes.size(); ++s)
+    for (Eigen::Index e = 0; e < fc.edge_labels[s].size(); ++e) {
+      const bool empty = fam.shapes[s].empty[static_cast<size_t>(e)];
+      empties += empty ? 1 : 0;
+      EXPECT_EQ(fc.edge_labels[s](e) == -1, empty);
+    }
+  EXPECT_GT(empties, 0);
+  EXPECT_GE(family_purity(fc, fam, 3), 0.9);
+}
+
+TEST(ClusterFamily, SuggestsThePlantedNumberOfPartsFromTheEigengap) {
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 8, .edges_per_shape = 50, .parts = 5});
+  const FamilyClustering fc = cluster_family(fam.shapes);
+  EXPECT_TRUE(fc.parts_suggested);
+  EXPECT_EQ(fc.parts, 5);
+  EXPECT_GE(family_purity(fc, fam, 5), 0.9);
+}
+
+TEST(ClusterFamily, IdenticalAcrossRunsAndThreadCounts) {
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 8, .edges_per_shape = 40, .parts = 4, .jitter = 0.06, .noise_descriptor = 3});
+  FamilyClustering one, two;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = cluster_family(fam.shapes, {.parts = 4});
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = cluster_family(fam.shapes, {.parts = 4});
+  }
+  EXPECT_EQ(one.alpha, two.alpha);
+  EXPECT_EQ(one.edge_labels, two.edge_labels);
+  EXPECT_EQ(one.embedding, two.embedding);
+}
+
+TEST(ClusterFamily, RejectsInconsistentInput) {
+  test::PlantedFamily fam = test::make_planted_family({.shapes = 3, .edges_per_shape = 10});
+  EXPECT_THROW(cluster_family({}), InvalidInput);
+  EXPECT_THROW(cluster_family(fam.shapes, {.parts = 31}), InvalidInput);
+  fam.shapes[1].empty.pop_back();
+  EXPECT_THROW(cluster_family(fam.shapes, {.parts = 3}), InvalidInput);
+  fam = test::make_planted_family({.shapes = 3, .edges_per_shape = 10});
+  fam.shapes[2].bins = 40;
+  EXPECT_THROW(cluster_family(fam.shapes, {.parts = 3}), InvalidInput);
+}
