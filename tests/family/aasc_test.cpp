@@ -32,21 +32,62 @@ double purity_of(const AascResult& r, const std::vector<int>& truth) {
                       truth, 4, 4);
 }
 
+// Multi-view data: 4 blob clusters seen in 4 views (2-D points, Gaussian kernels of different
+// widths, so the views' degree sums differ) and one pure-noise view (uniform random points).
+Affinities multi_view(std::vector<int>& truth, int noise_view) {
+  const int per = 50, C = 4, m = per * C;
+  const double width[descriptor_count] = {0.3, 0.5, 0.8, 0.6, 1.0};
+  test::TestRng rng(3);
+  truth.assign(m, 0);
+  Affinities A;
+  A.rows = m;
+  for (int k = 0; k < descriptor_count; ++k) {
+    Eigen::MatrixXd X(m, 2);
+    for (int i = 0; i < m; ++i) {
+      truth[static_cast<size_t>(i)] = i % C;
+      if (k == noise_view) {
+        X.row(i) << 4 * rng.uniform(), 4 * rng.uniform();
+      } else {
+        const double t = 6.283185307179586 * (i % C + 0.3 * k) / C;
+        X.row(i) << 1.5 * std::cos(t) + 0.3 * rng.normal(), 1.5 * std::sin(t) + 0.3 * rng.normal();
+      }
+    }
+    A.dense[k] = Eigen::MatrixXd::Zero(m, m);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b)
+        if (a != b)
+          A.dense[k](a, b) =
+              std::exp(-(X.row(a) - X.row(b)).squaredNorm() / (2 * width[k] * width[k]));
+  }
+  return A;
+}
+
 }  // namespace
 
 TEST(Aasc, RecoversPlantedClustersAndDropsThePureNoiseView) {
-  const Planted p = planted(/*noise_descriptor=*/2);
-  const AascResult r = aasc(p.A, {.clusters = 4});
-  EXPECT_GE(purity_of(r, p.truth), 0.99);
+  std::vector<int> truth;
+  const Affinities A = multi_view(truth, /*noise_view=*/2);
+  const AascResult r = aasc(A, {.clusters = 4});
+  EXPECT_GE(purity_of(r, truth), 0.99);
   double sqrt_sum = 0.0;
   for (double a : r.alpha) {
     EXPECT_GE(a, 0.0);
     sqrt_sum += std::sqrt(a);
   }
   EXPECT_NEAR(sqrt_sum, 1.0, 1e-8);
-  EXPECT_LT(r.alpha[2], 0.1 * *std::max_element(r.alpha.begin(), r.alpha.end()));
-  EXPECT_LT(r.alpha[2], 1.0 / 25.0);  // below its uniform start
+  EXPECT_LT(r.alpha[2], 0.02 * *std::max_element(r.alpha.begin(), r.alpha.end()));
   EXPECT_GE(r.iterations, 2);
+}
+
+TEST(Aasc, NoiseDescriptorGetsTheSmallestWeightOnPlantedHistograms) {
+  // EMD affinities with sigma = mean distance have nearly equal degree sums for every
+  // descriptor; the constraints of Eqs. 3-4 then only allow alpha to move a little away from
+  // uniform, but the noise descriptor still loses weight and the clusters are recovered.
+  const Planted p = planted(/*noise_descriptor=*/2);
+  const AascResult r = aasc(p.A, {.clusters = 4});
+  EXPECT_GE(purity_of(r, p.truth), 0.99);
+  EXPECT_EQ(std::min_element(r.alpha.begin(), r.alpha.end()) - r.alpha.begin(), 2);
+  EXPECT_LT(r.alpha[2], 1.0 / 25.0);
 }
 
 TEST(Aasc, EmbeddingIsDegreeOrthonormalAndObjectiveDoesNotIncrease) {
@@ -61,7 +102,9 @@ TEST(Aasc, EmbeddingIsDegreeOrthonormalAndObjectiveDoesNotIncrease) {
   EXPECT_LT((G - Eigen::MatrixXd::Identity(4, 4)).cwiseAbs().maxCoeff(), 1e-6);
   for (int c = 0; c < 4; ++c) {
     EXPECT_GE(full.eigenvalues(c), -1e-9);
-    if (c > 0) EXPECT_GE(full.eigenvalues(c), full.eigenvalues(c - 1) - 1e-12);
+    if (c > 0) {
+      EXPECT_GE(full.eigenvalues(c), full.eigenvalues(c - 1) - 1e-12);
+    }
   }
 }
 
