@@ -100,7 +100,9 @@ TEST(PruneSkeleton, MergesFacesAndRemapsVertices) {
   // every surviving node keeps its own vertices
   for (Eigen::Index v = 0; v < s.vertex_to_node.size(); ++v)
     for (Eigen::Index n = 0; n < p.nodes.rows(); ++n)
-      if (p.nodes.row(n) == s.nodes.row(s.vertex_to_node(v))) EXPECT_EQ(p.vertex_to_node(v), n);
+      if (p.nodes.row(n) == s.nodes.row(s.vertex_to_node(v))) {
+        EXPECT_EQ(p.vertex_to_node(v), n);
+      }
 }
 
 TEST(PruneSkeleton, KeepsAtLeastThreeNodesOnACycleOfJoints) {
