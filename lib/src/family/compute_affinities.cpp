@@ -82,18 +82,17 @@ double kernel_scale(double sigma) { return sigma > 1e-12 ? 1.0 / (2.0 * sigma * 
 Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale) {
   const int m = block.rows;
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
-  // Column a (contiguous) holds w(., a); each column is computed independently, fully, so the
-  // matrix is exactly symmetric and independent of the thread count.
-  tbb::parallel_for(tbb::blocked_range<int>(0, m), [&](const tbb::blocked_range<int>& range) {
+  // Column a (contiguous) gets w(b, a) for b < a, each entry computed once and independently
+  // of the thread count; the lower triangle is then mirrored, so W is exactly symmetric.
+  tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a) {
       const double* ca = block.row(a);
       double* col = W.col(a).data();
-      for (int b = 0; b < m; ++b) {
-        if (b == a) continue;
+      for (int b = 0; b < a; ++b)
         col[b] = std::exp(-detail::emd_from_cumulative(ca, block.row(b), block.bins) * scale);
-      }
     }
   });
+  W.triangularView<Eigen::StrictlyLower>() = W.transpose();
   return W;
 }
 
