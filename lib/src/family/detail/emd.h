@@ -12,9 +12,18 @@ namespace cosk::detail {
 
 /// EMD of two histograms of `bins` bins, given as their cumulative sums times 1/bins.
 inline double emd_from_cumulative(const double* a, const double* b, int bins) {
-  double d = 0.0;
-  for (int i = 0; i < bins; ++i) d += std::abs(a[i] - b[i]);
-  return d;
+  // four interleaved partial sums, combined in a fixed order: vectorisable, and the same result
+  // for the same inputs whatever the caller
+  double d0 = 0.0, d1 = 0.0, d2 = 0.0, d3 = 0.0;
+  int i = 0;
+  for (; i + 4 <= bins; i += 4) {
+    d0 += std::abs(a[i] - b[i]);
+    d1 += std::abs(a[i + 1] - b[i + 1]);
+    d2 += std::abs(a[i + 2] - b[i + 2]);
+    d3 += std::abs(a[i + 3] - b[i + 3]);
+  }
+  for (; i < bins; ++i) d0 += std::abs(a[i] - b[i]);
+  return (d0 + d1) + (d2 + d3);
 }
 
 }  // namespace cosk::detail
