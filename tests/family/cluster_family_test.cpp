@@ -65,18 +65,20 @@ TEST(ClusterFamily, SuggestsThePlantedNumberOfPartsFromTheEigengap) {
 TEST(ClusterFamily, IdenticalAcrossRunsAndThreadCounts) {
   const test::PlantedFamily fam = test::make_planted_family(
       {.shapes = 8, .edges_per_shape = 40, .parts = 4, .jitter = 0.06, .noise_descriptor = 3});
-  FamilyClustering one, two;
-  {
-    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-    one = cluster_family(fam.shapes, {.parts = 4});
+  for (const int dense_max_rows : {3000, 0}) {  // dense and kNN-sparse affinities
+    FamilyClustering one, two;
+    {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+      one = cluster_family(fam.shapes, {.parts = 4, .dense_max_rows = dense_max_rows});
+    }
+    {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+      two = cluster_family(fam.shapes, {.parts = 4, .dense_max_rows = dense_max_rows});
+    }
+    EXPECT_EQ(one.alpha, two.alpha);
+    EXPECT_EQ(one.edge_labels, two.edge_labels);
+    EXPECT_EQ(one.embedding, two.embedding);
   }
-  {
-    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
-    two = cluster_family(fam.shapes, {.parts = 4});
-  }
-  EXPECT_EQ(one.alpha, two.alpha);
-  EXPECT_EQ(one.edge_labels, two.edge_labels);
-  EXPECT_EQ(one.embedding, two.embedding);
 }
 
 TEST(ClusterFamily, RejectsInconsistentInput) {
@@ -88,4 +90,21 @@ TEST(ClusterFamily, RejectsInconsistentInput) {
   fam = test::make_planted_family({.shapes = 3, .edges_per_shape = 10});
   fam.shapes[2].bins = 40;
   EXPECT_THROW(cluster_family(fam.shapes, {.parts = 3}), InvalidInput);
+}
+
+TEST(ClusterFamily, KnnSparsifiedAffinitiesRecoverThePartsToo) {
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 12, .edges_per_shape = 50, .parts = 4, .jitter = 0.04, .noise_descriptor = 1});
+  const FamilyClustering dense = cluster_family(fam.shapes, {.parts = 4});
+  const FamilyClustering sparse =
+      cluster_family(fam.shapes, {.parts = 4, .dense_max_rows = 0, .neighbours = 30});
+  EXPECT_GE(family_purity(sparse, fam, 4), 0.9);
+  // both partitions agree up to renaming on almost every edge
+  std::vector<int> a, b;
+  for (size_t s = 0; s < fam.shapes.size(); ++s)
+    for (Eigen::Index e = 0; e < dense.edge_labels[s].size(); ++e) {
+      a.push_back(dense.edge_labels[s](e));
+      b.push_back(sparse.edge_labels[s](e));
+    }
+  EXPECT_GE(test::purity(a, b, 4, 4), 0.95);
 }
