@@ -46,8 +46,14 @@ set(COSK_CORE_SOURCES
   src/descriptors/compute_face_descriptors.cpp
 
   # family/
+  src/family/compute_affinities.cpp
+  src/family/aasc.cpp
+  src/family/kmeans.cpp
+  src/family/cluster_family.cpp
 
   # prune/
+  src/prune/prune_semantic.cpp
+  src/prune/prune_skeleton.cpp
 
   # segment/
 

@@ -37,6 +37,14 @@
 #include <cosk/descriptors/emd.h>
 #include <cosk/descriptors/normalize_descriptor.h>
 
+#include <cosk/family/aasc.h>
+#include <cosk/family/cluster_family.h>
+#include <cosk/family/compute_affinities.h>
+#include <cosk/family/kmeans.h>
+
+#include <cosk/prune/prune_semantic.h>
+#include <cosk/prune/prune_skeleton.h>
+
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>
