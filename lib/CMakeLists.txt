@@ -7,6 +7,7 @@ set(COSK_CORE_SOURCES
   src/mesh/laplacian.cpp
 
   # io/
+  src/io/labels_io.cpp
 
   # skeleton/
 
@@ -17,6 +18,11 @@ set(COSK_CORE_SOURCES
   # prune/
 
   # segment/
+  src/segment/alpha_expansion.cpp
+  src/segment/match_labels.cpp
+  src/segment/evaluate_segmentation.cpp
+  src/segment/benchmark_metrics.cpp
+  src/segment/cosegment.cpp
 
   # blend/
 

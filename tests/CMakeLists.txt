@@ -33,6 +33,13 @@ cosk_add_test(test_mesh
 # prune
 
 # segment
+cosk_add_test(test_segment
+  segment/alpha_expansion_test.cpp
+  segment/evaluate_segmentation_test.cpp
+  segment/benchmark_metrics_test.cpp
+  segment/cosegment_test.cpp
+  io/labels_io_test.cpp
+)
 
 # blend
 
