@@ -17,6 +17,8 @@ set(COSK_CORE_SOURCES
   src/io/detail/read_obj.cpp
   src/io/detail/read_ply.cpp
   src/io/detail/read_stl.cpp
+  src/io/write_mesh.cpp
+  src/io/segmentation_io.cpp
 
   # skeleton/
 
@@ -38,6 +40,8 @@ set(COSK_CORE_SOURCES
   # synth/
   src/synth/polygonize.cpp
   src/synth/shapes.cpp
+  src/synth/synth_family.cpp
+  src/synth/detail/part_model.cpp
 
   # report/
 
