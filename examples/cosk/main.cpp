@@ -28,6 +28,7 @@ int with_threads(int threads, const std::function<int()>& body) {
 namespace cosk::cli {
 void register_info(CLI::App& app, Action& selected);
 void register_synth(CLI::App& app, Action& selected);
+void register_eval(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   for (Registrar add : std::initializer_list<Registrar>{
            register_info,
            register_synth,
+           register_eval,
        })
     add(app, selected);
 

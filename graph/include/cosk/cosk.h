@@ -5,6 +5,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/core/types.h>
 
+#include <cosk/io/labels_io.h>
 #include <cosk/io/read_mesh.h>
 
 #include <cosk/mesh/laplacian.h>
@@ -12,6 +13,12 @@
 #include <cosk/mesh/mesh_info.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
+
+#include <cosk/segment/alpha_expansion.h>
+#include <cosk/segment/benchmark_metrics.h>
+#include <cosk/segment/cosegment.h>
+#include <cosk/segment/evaluate_segmentation.h>
+#include <cosk/segment/match_labels.h>
 
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
