@@ -44,6 +44,11 @@ cosk_add_test(test_segment
   segment/cosegment_test.cpp
   io/labels_io_test.cpp
 )
+add_test(NAME SegmentCli.EvalScoresAConsistentRenamingAsOne
+         COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/eval_cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/segment/eval_cli_test.cmake)
+set_tests_properties(SegmentCli.EvalScoresAConsistentRenamingAsOne PROPERTIES TIMEOUT 300)
 
 # blend
 
