@@ -36,6 +36,7 @@ set(COSK_CORE_SOURCES
   src/segment/cosegment.cpp
 
   # blend/
+  src/blend/blend_shapes.cpp
 
   # synth/
   src/synth/polygonize.cpp

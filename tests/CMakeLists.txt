@@ -51,6 +51,9 @@ add_test(NAME SegmentCli.EvalScoresAConsistentRenamingAsOne
 set_tests_properties(SegmentCli.EvalScoresAConsistentRenamingAsOne PROPERTIES TIMEOUT 300)
 
 # blend
+cosk_add_test(test_blend
+  blend/blend_shapes_test.cpp
+)
 
 # synth
 cosk_add_test(test_synth

@@ -5,6 +5,8 @@
 #include <cosk/core/errors.h>
 #include <cosk/core/types.h>
 
+#include <cosk/blend/blend_shapes.h>
+
 #include <cosk/io/labels_io.h>
 #include <cosk/io/read_mesh.h>
 
