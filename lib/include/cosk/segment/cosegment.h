@@ -14,10 +14,10 @@ namespace cosk {
 
 struct CosegmentParams {
   double distance_weight = 1.0;   ///< weight of the normalised distance-to-label cost (unitless)
-  double own_label_weight = 0.1;  ///< cost of leaving the label of the face's own skeleton edge
+  double own_label_weight = 0.25;  ///< cost of leaving the label of the face's own skeleton edge
                                   ///< (feature transform), per unit area r^2 (unitless)
   double max_distance_cost = 10.0;  ///< cap of the normalised distance cost (unitless)
-  double smoothness = 0.3;        ///< lambda: cost of a cut of length r across a flat surface,
+  double smoothness = 2.0;        ///< lambda: cost of a cut of length r across a flat surface,
                                   ///< relative to the data cost of area r^2 (unitless)
   double convex_factor = 0.2;     ///< eta: convex dihedral angles count this much of concave
                                   ///< ones in the angular distance (unitless, Katz & Tal use 0.1-0.2)
