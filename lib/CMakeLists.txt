@@ -14,12 +14,15 @@ set(COSK_CORE_SOURCES
   src/io/write_mesh.cpp
   src/io/segmentation_io.cpp
   src/io/skeleton_io.cpp
+  src/io/labels_io.cpp
   src/io/read_mesh.cpp
   src/io/detail/mesh_reader.cpp
   src/io/detail/read_off.cpp
   src/io/detail/read_obj.cpp
   src/io/detail/read_ply.cpp
   src/io/detail/read_stl.cpp
+  src/io/write_mesh.cpp
+  src/io/segmentation_io.cpp
 
   # skeleton/
   src/skeleton/extract_skeleton_mcf.cpp
@@ -56,8 +59,14 @@ set(COSK_CORE_SOURCES
   src/prune/prune_skeleton.cpp
 
   # segment/
+  src/segment/alpha_expansion.cpp
+  src/segment/match_labels.cpp
+  src/segment/evaluate_segmentation.cpp
+  src/segment/benchmark_metrics.cpp
+  src/segment/cosegment.cpp
 
   # blend/
+  src/blend/blend_shapes.cpp
 
   # synth/
   src/synth/polygonize.cpp

@@ -7,6 +7,9 @@
 
 #include <cosk/io/segmentation_io.h>
 #include <cosk/io/write_mesh.h>
+#include <cosk/blend/blend_shapes.h>
+
+#include <cosk/io/labels_io.h>
 #include <cosk/io/read_mesh.h>
 #include <cosk/io/skeleton_io.h>
 #include <cosk/descriptors/compute_agd.h>
@@ -44,6 +47,11 @@
 
 #include <cosk/prune/prune_semantic.h>
 #include <cosk/prune/prune_skeleton.h>
+#include <cosk/segment/alpha_expansion.h>
+#include <cosk/segment/benchmark_metrics.h>
+#include <cosk/segment/cosegment.h>
+#include <cosk/segment/evaluate_segmentation.h>
+#include <cosk/segment/match_labels.h>
 
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>
