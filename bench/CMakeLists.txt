@@ -1,4 +1,6 @@
 find_package(benchmark REQUIRED CONFIG)
+# CGAL is optional and used by benchmarks only: the peers' implementations side by side.
+find_package(CGAL QUIET CONFIG)
 
 # Google Benchmark programs (Release builds). Each compares like with like in one run.
 function(cosk_add_bench name)
@@ -11,25 +13,20 @@ endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
 
-# MCF skeleton vs CGAL's (CGAL is optional and used by this benchmark only).
+# MCF skeleton vs CGAL's extract_mean_curvature_flow_skeleton.
 cosk_add_bench(bench_skeleton skeleton_bench.cpp)
-find_package(CGAL QUIET)
+# Geodesic descriptors (AGD, GB, SC) and the heat method.
+cosk_add_bench(bench_geodesics geodesics_bench.cpp)
+# All descriptors; CGAL's sdf_values side by side.
+cosk_add_bench(bench_descriptors descriptors_bench.cpp)
 if(CGAL_FOUND)
   target_link_libraries(bench_skeleton PRIVATE CGAL::CGAL)
   target_compile_definitions(bench_skeleton PRIVATE COSK_HAVE_CGAL CGAL_EIGEN3_ENABLED)
-cosk_add_bench(bench_geodesics geodesics_bench.cpp)
-# CGAL (optional, benchmarks only): CGAL's sdf_values beside the geodesic descriptors.
-find_package(CGAL QUIET CONFIG)
-if(CGAL_FOUND)
-  target_compile_definitions(bench_geodesics PRIVATE COSK_HAVE_CGAL)
   target_link_libraries(bench_geodesics PRIVATE CGAL::CGAL)
-endif()
-
-# Descriptors; CGAL's SDF side by side when CGAL is installed (benchmarks only).
-cosk_add_bench(bench_descriptors descriptors_bench.cpp)
-find_package(CGAL QUIET)
-if(CGAL_FOUND)
+  target_compile_definitions(bench_geodesics PRIVATE COSK_HAVE_CGAL)
   target_link_libraries(bench_descriptors PRIVATE CGAL::CGAL)
   target_compile_definitions(bench_descriptors PRIVATE COSK_WITH_CGAL)
 endif()
+
+# Family clustering at 2k, 20k, 100k edges.
 cosk_add_bench(bench_family family_bench.cpp)

@@ -7,9 +7,8 @@ add_executable(cosk_cli
   cosk/cmd_info.cpp
   cosk/cmd_skeleton.cpp
   cosk/cmd_descriptors.cpp
-  cosk/cmd_info.cpp
-  cosk/cmd_synth.cpp
   cosk/cmd_eval.cpp
+  cosk/cmd_run.cpp
 )
 set_target_properties(cosk_cli PROPERTIES OUTPUT_NAME cosk RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(cosk_cli PRIVATE cosk::cosk CLI11::CLI11 nlohmann_json::nlohmann_json cosk_warnings)

@@ -9,6 +9,7 @@ set(COSK_CORE_SOURCES
   src/mesh/mesh_info.cpp
   src/mesh/detail/surface.cpp
   src/mesh/points_inside_mesh.cpp
+  src/mesh/input_face_map.cpp
 
   # io/
   src/io/write_mesh.cpp
@@ -21,8 +22,7 @@ set(COSK_CORE_SOURCES
   src/io/detail/read_obj.cpp
   src/io/detail/read_ply.cpp
   src/io/detail/read_stl.cpp
-  src/io/write_mesh.cpp
-  src/io/segmentation_io.cpp
+  src/io/write_run_outputs.cpp
 
   # skeleton/
   src/skeleton/extract_skeleton_mcf.cpp
@@ -32,6 +32,7 @@ set(COSK_CORE_SOURCES
   src/skeleton/resample_skeleton.cpp
   src/skeleton/feature_transform.cpp
   src/skeleton/extract_skeleton_contraction.cpp
+  src/skeleton/skeleton_stats.cpp
 
   # descriptors/ (geodesics: heat method, AGD, GB, shape context)
   src/descriptors/heat_geodesics.cpp
@@ -75,8 +76,12 @@ set(COSK_CORE_SOURCES
   src/synth/detail/part_model.cpp
 
   # report/
+  src/report/palette.cpp
 
   # pipeline/
+  src/pipeline/pipeline_steps.cpp
+  src/pipeline/run_family_sequential.cpp
+  src/pipeline/shape_failure.cpp
 )
 
 add_library(cosk_core ${COSK_CORE_SOURCES})

@@ -31,8 +31,6 @@ void register_synth(CLI::App& app, Action& selected);
 void register_info(CLI::App& app, Action& selected);
 void register_skeleton(CLI::App& app, Action& selected);
 void register_descriptors(CLI::App& app, Action& selected);
-void register_info(CLI::App& app, Action& selected);
-void register_synth(CLI::App& app, Action& selected);
 void register_eval(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
@@ -48,8 +46,6 @@ int main(int argc, char** argv) {
            register_info,
            register_skeleton,
            register_descriptors,
-           register_info,
-           register_synth,
            register_eval,
        })
     add(app, selected);

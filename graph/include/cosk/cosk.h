@@ -57,3 +57,18 @@
 #include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>
 #include <cosk/synth/synth_family.h>
+
+#include <cosk/io/write_run_outputs.h>
+#include <cosk/mesh/input_face_map.h>
+#include <cosk/report/palette.h>
+#include <cosk/skeleton/skeleton_stats.h>
+
+#include <cosk/pipeline/family_result.h>
+#include <cosk/pipeline/pipeline_params.h>
+#include <cosk/pipeline/pipeline_steps.h>
+#include <cosk/pipeline/run_family_sequential.h>
+#include <cosk/pipeline/shape_failure.h>
+
+#include <cosk/graph/graph_options.h>
+#include <cosk/graph/run_family_pipeline.h>
+#include <cosk/graph/trace.h>
