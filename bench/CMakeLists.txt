@@ -10,3 +10,7 @@ function(cosk_add_bench name)
 endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
+
+# io: our readers vs OpenMesh's on the same files; validation and mesh_info scaling.
+cosk_add_bench(bench_io io_bench.cpp)
+target_link_libraries(bench_io PRIVATE OpenMeshCore)

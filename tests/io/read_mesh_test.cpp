@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -182,7 +183,10 @@ TEST(ReadMesh, ReadsPlyAsciiLittleAndBigEndian) {
 
 TEST(ReadMesh, ReadsStlAsciiAndBinaryAndWeldsCorners) {
   const Mesh m = float_sphere();
+  std::string upper = to_stl_ascii(m);
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   for (const auto& [name, bytes] : {std::pair<std::string, std::string>{"a.stl", to_stl_ascii(m)},
+                                    {"upper.stl", "\xEF\xBB\xBF" + upper},
                                     {"b.stl", to_stl_binary(m)},
                                     {"solid_header.stl", to_stl_binary(m, "solid but binary")}}) {
     SCOPED_TRACE(name);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -61,10 +62,16 @@ Mesh read_ascii(std::string_view text, const Context& ctx) {
   std::int64_t facets = 0;
   enum class State { outside, solid, facet, loop } state = State::outside;
   std::string_view line, key, token;
+  std::string lowered;
   while (lines.next(line)) {
     const std::int64_t number = lines.number();
     Tokens t(line);
     if (!t.next(key)) continue;
+    if (key.size() <= 8) {  // keywords are case-insensitive ("FACET NORMAL" is common)
+      lowered.assign(key);
+      for (char& ch : lowered) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      key = lowered;
+    }
     auto expect = [&](State s, const char* what) {
       if (state != s) ctx.fail_line(number, std::string("unexpected '") + what + "' in ascii STL");
     };
@@ -147,7 +154,9 @@ Mesh read_stl(std::string_view bytes, const Context& ctx) {
         return c >= 0x20 ? c != 0x7f : is_space(ch);
       });
     };
-    const bool solid = text.substr(0, 5) == "solid";
+    std::string start(text.substr(0, 5));
+    for (char& ch : start) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    const bool solid = start == "solid";
     if (solid && is_text(text)) return read_ascii(text, ctx);
     if (!solid && is_text(bytes.substr(0, 84)))
       ctx.fail("not an STL file: text that does not start with 'solid'");
