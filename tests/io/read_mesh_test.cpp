@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <bit>
 #include <cctype>
 #include <cstring>
@@ -252,6 +254,18 @@ TEST(ReadMesh, MissingFileFolderAndUnknownExtension) {
   expect_invalid(dir / "folder.off", "folder");
   expect_invalid(write("shape.xyz", tetra_off), "unknown extension");
   expect_invalid(write("shape", tetra_off), "unknown extension");
+}
+
+TEST(ReadMesh, WrongExtensionIsReportedWithAHint) {
+  const Mesh m = make_icosphere(1);
+  expect_invalid(write("really_ply.off", to_ply(m, "ascii")), "looks like a .ply file");
+  expect_invalid(write("really_off.stl", to_off(m)), "looks like a .off file");
+}
+
+TEST(ReadMesh, NonRegularFilesAreRejectedWithoutBlocking) {
+  const fs::path fifo = test::scratch_dir() / "pipe.off";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_invalid(fifo, "not a regular file");
 }
 
 TEST(ReadMesh, EmptyAndWhitespaceFiles) {

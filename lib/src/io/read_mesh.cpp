@@ -22,6 +22,18 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
+/// Cheap content sniffing, used only to hint at a wrong extension in an error message.
+const char* looks_like(std::string_view bytes) {
+  if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xef) bytes.remove_prefix(3);
+  auto starts = [&](std::string_view prefix) { return bytes.substr(0, prefix.size()) == prefix; };
+  if (starts("ply\n") || starts("ply\r")) return "ply";
+  if (starts("OFF") || starts("COFF") || starts("NOFF")) return "off";
+  if (starts("solid ") && bytes.find("facet") != std::string_view::npos) return "stl";
+  if (starts("v ") || starts("mtllib") || starts("o ")) return "obj";
+  if (bytes.size() >= 84 && bytes.size() % 50 == 34) return "stl";
+  return nullptr;
+}
+
 }  // namespace
 
 Mesh read_mesh(const fs::path& path, const ReadMeshParams& params) {
@@ -67,7 +79,13 @@ Mesh read_mesh(const fs::path& path, const ReadMeshParams& params) {
   if (in.gcount() != static_cast<std::streamsize>(size))
     throw IoError(with_context(ctx.name, "read " + std::to_string(in.gcount()) + " of " +
                                              std::to_string(size) + " bytes"));
-  return reader(bytes, ctx);
+  try {
+    return reader(bytes, ctx);
+  } catch (const InvalidInput& e) {
+    const char* other = looks_like(bytes);
+    if (other == nullptr || ext == std::string(".") + other) throw;
+    throw InvalidInput(std::string(e.what()) + " (the content looks like a ." + other + " file)");
+  }
 }
 
 }  // namespace cosk
