@@ -7,6 +7,7 @@
 #include <cosk/mesh/mesh_info.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
+#include <cosk/mesh/validate_mesh_mapped.h>
 #include <cosk/synth/shapes.h>
 
 #include "support/test_data.h"
@@ -266,4 +267,38 @@ TEST(ValidateMesh, AcceptsPrincetonMeshes) {
       EXPECT_GE(clean.F.rows(), raw.F.rows() - raw.F.rows() / 100);
     }
   }
+}
+
+TEST(ValidateMeshMapped, MapsOutputFacesAndVerticesToTheInput) {
+  const Mesh sphere = make_icosphere(2);
+  Mesh m;
+  m.V.resize(sphere.V.rows() + 1, 3);
+  m.V << Eigen::RowVector3d(9, 9, 9), sphere.V;  // vertex 0 unused
+  m.F.resize(sphere.F.rows() + 2, 3);
+  m.F << (sphere.F.topRows(10).array() + 1).matrix(), Eigen::RowVector3i(1, 1, 2),
+      (sphere.F.row(3).array() + 1).matrix(), (sphere.F.bottomRows(sphere.F.rows() - 10).array() + 1).matrix();
+  const ValidatedMesh r = validate_mesh_mapped(m, "m");
+  EXPECT_EQ(r.mesh.F, validate_mesh(m, "m").F);
+  ASSERT_EQ(r.face_source.size(), sphere.F.rows());
+  for (Eigen::Index f = 0; f < r.face_source.size(); ++f) {
+    const int src = r.face_source(f);
+    ASSERT_GE(src, 0);
+    for (int c = 0; c < 3; ++c)  // same vertex set as its source face
+      EXPECT_EQ(r.vertex_source(r.mesh.F(f, c)) == m.F(src, 0) || r.vertex_source(r.mesh.F(f, c)) == m.F(src, 1) ||
+                    r.vertex_source(r.mesh.F(f, c)) == m.F(src, 2),
+                true);
+  }
+  EXPECT_EQ(r.face_source(10), 12);  // faces 10 (repeated index) and 11 (duplicate) dropped
+  for (Eigen::Index v = 0; v < r.vertex_source.size(); ++v) EXPECT_EQ(r.vertex_source(v), v + 1);
+}
+
+TEST(ValidateMeshMapped, MarksHoleFillingFacesAndVertices) {
+  const Mesh sphere = make_icosphere(2);
+  std::set<int> fan;
+  for (Eigen::Index f = 0; f < sphere.F.rows(); ++f)
+    if ((sphere.F.row(f).array() == 0).any()) fan.insert(static_cast<int>(f));
+  const ValidatedMesh r = validate_mesh_mapped(drop_faces(sphere, fan), "holed", {.max_hole_edges = 6});
+  EXPECT_EQ((r.face_source.array() < 0).count(), 5);
+  EXPECT_EQ((r.vertex_source.array() < 0).count(), 1);
+  EXPECT_EQ(r.face_source.tail(5).minCoeff(), -1);
 }

@@ -12,6 +12,7 @@
 #include <cosk/mesh/mesh_info.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
+#include <cosk/mesh/validate_mesh_mapped.h>
 
 #include <cosk/synth/implicit.h>
 #include <cosk/synth/polygonize.h>

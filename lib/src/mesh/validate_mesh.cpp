@@ -1,4 +1,5 @@
 #include <cosk/mesh/validate_mesh.h>
+#include <cosk/mesh/validate_mesh_mapped.h>
 
 #include <cosk/core/errors.h>
 #include <cosk/mesh/measures.h>
@@ -20,12 +21,16 @@ std::string plural(std::int64_t n, const std::string& one, const std::string& ma
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-MatX3i keep_rows(const MatX3i& F, const std::vector<bool>& drop) {
+MatX3i keep_rows(const MatX3i& F, const std::vector<bool>& drop, std::vector<int>& source) {
   const auto kept = static_cast<Eigen::Index>(std::count(drop.begin(), drop.end(), false));
   MatX3i out(kept, 3);
   Eigen::Index r = 0;
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    if (!drop[static_cast<std::size_t>(f)]) out.row(r++) = F.row(f);
+    if (!drop[static_cast<std::size_t>(f)]) {
+      source[static_cast<std::size_t>(r)] = source[static_cast<std::size_t>(f)];
+      out.row(r++) = F.row(f);
+    }
+  source.resize(static_cast<std::size_t>(kept));
   return out;
 }
 
@@ -104,7 +109,7 @@ std::vector<std::vector<int>> boundary_loops(const MatX3i& F, const Sides& sides
 
 }  // namespace
 
-Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidateParams& params) {
+ValidatedMesh validate_mesh_mapped(const Mesh& mesh, const std::string& name, const ValidateParams& params) {
   auto fail = [&](const std::string& what) { throw InvalidInput(with_context(name, what)); };
   if (mesh.V.rows() == 0) fail("no vertices");
   if (mesh.F.rows() == 0) fail("no faces");
@@ -117,6 +122,8 @@ Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidatePara
   Mesh out;
   out.V = mesh.V;
   out.F = mesh.F;
+  std::vector<int> face_source(static_cast<std::size_t>(mesh.F.rows()));
+  for (std::size_t f = 0; f < face_source.size(); ++f) face_source[f] = static_cast<int>(f);
 
   // 1. merge exactly coincident vertices
   if (params.merge_coincident_vertices) {
@@ -125,10 +132,10 @@ Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidatePara
       for (int c = 0; c < 3; ++c) out.F(f, c) = rep[static_cast<std::size_t>(out.F(f, c))];
   }
   // 2-3. faces with repeated indices, duplicate faces
-  out.F = keep_rows(out.F, mesh_detail::repeated_index_faces(out.F));
+  out.F = keep_rows(out.F, mesh_detail::repeated_index_faces(out.F), face_source);
   if (out.F.rows() == 0)
     fail("all " + plural(input_faces, "face is", "faces are") + " degenerate (repeated vertex indices)");
-  out.F = keep_rows(out.F, mesh_detail::duplicate_faces(out.F));
+  out.F = keep_rows(out.F, mesh_detail::duplicate_faces(out.F), face_source);
   {
     const Eigen::VectorXd areas = face_areas(out);
     if ((areas.array() <= 0.0).all())
@@ -149,7 +156,7 @@ Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidatePara
              std::to_string(out.F.rows()) + " faces)");
       std::vector<bool> drop(static_cast<std::size_t>(out.F.rows()));
       for (Eigen::Index f = 0; f < component.size(); ++f) drop[static_cast<std::size_t>(f)] = component(f) != largest;
-      out.F = keep_rows(out.F, drop);
+      out.F = keep_rows(out.F, drop, face_source);
     }
   }
 
@@ -202,6 +209,7 @@ Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidatePara
     for (std::size_t i = 0; i < added_vertices.size(); ++i) out.V.row(nv + static_cast<Eigen::Index>(i)) = added_vertices[i];
     out.F.conservativeResize(nf + static_cast<Eigen::Index>(added_faces.size()), 3);
     for (std::size_t i = 0; i < added_faces.size(); ++i) out.F.row(nf + static_cast<Eigen::Index>(i)) = added_faces[i];
+    face_source.resize(face_source.size() + added_faces.size(), -1);
     // A filled 3-loop may duplicate an existing face (a lone triangle): re-check the result.
     sides = mesh_detail::build_sides(out.F);
     if (std::count_if(sides.face_count.begin(), sides.face_count.end(), [](int n) { return n != 2; }) > 0 ||
@@ -224,13 +232,23 @@ Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidatePara
   int used = 0;
   for (int& i : new_index)
     if (i == 0) i = used++;
-  MatX3d V(used, 3);
+  ValidatedMesh result;
+  result.mesh.V.resize(used, 3);
+  result.vertex_source.resize(used);
   for (Eigen::Index v = 0; v < out.V.rows(); ++v)
-    if (new_index[static_cast<std::size_t>(v)] >= 0) V.row(new_index[static_cast<std::size_t>(v)]) = out.V.row(v);
+    if (const int k = new_index[static_cast<std::size_t>(v)]; k >= 0) {
+      result.mesh.V.row(k) = out.V.row(v);
+      result.vertex_source(k) = v < mesh.V.rows() ? static_cast<int>(v) : -1;
+    }
   for (Eigen::Index f = 0; f < out.F.rows(); ++f)
     for (int c = 0; c < 3; ++c) out.F(f, c) = new_index[static_cast<std::size_t>(out.F(f, c))];
-  out.V = std::move(V);
-  return out;
+  result.mesh.F = std::move(out.F);
+  result.face_source = Eigen::Map<const Eigen::VectorXi>(face_source.data(), static_cast<Eigen::Index>(face_source.size()));
+  return result;
+}
+
+Mesh validate_mesh(const Mesh& mesh, const std::string& name, const ValidateParams& params) {
+  return validate_mesh_mapped(mesh, name, params).mesh;
 }
 
 }  // namespace cosk
