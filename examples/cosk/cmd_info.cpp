@@ -2,7 +2,8 @@
 //
 //   read_mesh -> mesh_info (raw counts) -> validate_mesh -> mesh_info (clean mesh) -> stdout
 //
-// Exit 0 when the mesh is valid (the printed numbers are those of the cleaned mesh), 3 when it
+// Exit 0 when the mesh is valid (the printed numbers are those of the cleaned mesh, plus a
+// "repaired:" line when faces or vertices were dropped or added), 3 when it
 // cannot be read or is invalid: the numbers of the raw mesh (when it could be read) go to stdout
 // and one line naming the file and the defect to stderr.
 
@@ -12,6 +13,7 @@
 #include <cosk/io/read_mesh.h>
 #include <cosk/mesh/mesh_info.h>
 #include <cosk/mesh/validate_mesh.h>
+#include <cosk/mesh/validate_mesh_mapped.h>
 
 #include <cstdio>
 #include <iostream>
@@ -67,8 +69,15 @@ void register_info(CLI::App& app, Action& selected) {
         const Mesh raw = read_mesh(*file);  // InvalidInput -> exit 3 in main
         const std::string name = std::filesystem::path(*file).filename().string();
         try {
-          const Mesh clean = validate_mesh(raw, name);
-          print(*file, mesh_info(clean), true);
+          const ValidatedMesh clean = validate_mesh_mapped(raw, name);
+          print(*file, mesh_info(clean.mesh), true);
+          const auto added = (clean.face_source.array() < 0).count();
+          const auto kept = clean.face_source.size() - added;
+          const auto new_vertices = (clean.vertex_source.array() < 0).count();
+          const auto kept_vertices = clean.vertex_source.size() - new_vertices;
+          if (kept != raw.F.rows() || added > 0 || kept_vertices != raw.V.rows())
+            std::cout << "repaired: " << raw.F.rows() - kept << " faces dropped, " << added
+                      << " faces added, " << raw.V.rows() - kept_vertices << " vertices dropped or merged\n";
           return static_cast<int>(ExitCode::ok);
         } catch (const InvalidInput& e) {
           print(*file, mesh_info(raw), false);
