@@ -30,3 +30,6 @@ endif()
 
 # Family clustering at 2k, 20k, 100k edges.
 cosk_add_bench(bench_family family_bench.cpp)
+# io: our readers vs OpenMesh's on the same files; validation and mesh_info scaling.
+cosk_add_bench(bench_io io_bench.cpp)
+target_link_libraries(bench_io PRIVATE OpenMeshCore)
