@@ -9,9 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <ostream>
 #include <set>
 
 using namespace cosk;
+
+namespace cosk {
+// Test names and failure messages show the family by name.
+void PrintTo(SynthFamily family, std::ostream* os) { *os << to_string(family); }
+}  // namespace cosk
 
 namespace {
 

@@ -14,7 +14,7 @@
 namespace cosk {
 
 /// `#F x 3` red, green, blue per face, 0..255.
-using FaceColors = Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using FaceColors = Eigen::Matrix<unsigned char, Eigen::Dynamic, 3>;
 
 /// Writes `mesh` as an OFF file (`OFF`, `#V #F 0`, one `x y z` line per vertex, one `3 a b c`
 /// line per face, 0-based indices, `\n` line ends).
