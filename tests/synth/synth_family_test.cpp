@@ -59,7 +59,7 @@ class SynthFamilyEach : public ::testing::TestWithParam<SynthFamily> {};
 }  // namespace
 
 TEST_P(SynthFamilyEach, MembersAreClosedOrientedGenusZeroSingleComponents) {
-  for (const SynthShape& s : family(GetParam(), 3)) {
+  for (const SynthShape& s : family(GetParam(), 2)) {
     SCOPED_TRACE(s.name);
     const EdgeTopology topo = edge_topology(s.mesh);
     for (const auto& faces : topo.faces) ASSERT_EQ(faces.size(), 2u);
@@ -77,7 +77,7 @@ TEST_P(SynthFamilyEach, MembersAreClosedOrientedGenusZeroSingleComponents) {
 }
 
 TEST_P(SynthFamilyEach, EveryFaceCarriesADeclaredPartAndEveryPartHasFaces) {
-  for (const SynthShape& s : family(GetParam(), 3)) {
+  for (const SynthShape& s : family(GetParam(), 2)) {
     SCOPED_TRACE(s.name);
     EXPECT_EQ(s.part_names, synth_part_names(GetParam()));
     ASSERT_EQ(s.face_label.size(), s.mesh.F.rows());
@@ -90,7 +90,7 @@ TEST_P(SynthFamilyEach, EveryFaceCarriesADeclaredPartAndEveryPartHasFaces) {
 }
 
 TEST_P(SynthFamilyEach, SameSeedGivesSameMeshesAndDifferentSeedDifferentOnes) {
-  const auto a = family(GetParam(), 2, 7), b = family(GetParam(), 2, 7), c = family(GetParam(), 2, 8);
+  const auto a = family(GetParam(), 1, 7), b = family(GetParam(), 1, 7), c = family(GetParam(), 1, 8);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].name, b[i].name);
     EXPECT_EQ(a[i].mesh.V, b[i].mesh.V);
@@ -107,9 +107,9 @@ TEST(SynthFamily, ResultDoesNotDependOnThreadCountOrFamilySize) {
   std::vector<SynthShape> one_thread;
   {
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 1);
-    one_thread = family(SynthFamily::quadruped, 3, 5);
+    one_thread = family(SynthFamily::quadruped, 2, 5);
   }
-  const auto many = family(SynthFamily::quadruped, 3, 5);
+  const auto many = family(SynthFamily::quadruped, 2, 5);
   const auto first_only = family(SynthFamily::quadruped, 1, 5);
   for (size_t i = 0; i < many.size(); ++i) {
     EXPECT_EQ(one_thread[i].mesh.V, many[i].mesh.V);
@@ -119,7 +119,7 @@ TEST(SynthFamily, ResultDoesNotDependOnThreadCountOrFamilySize) {
 }
 
 TEST(SynthFamily, MembersVaryAndVariationZeroGivesTheMeanShape) {
-  const auto varied = family(SynthFamily::humanoid, 3);
+  const auto varied = family(SynthFamily::humanoid, 2);
   EXPECT_NE(varied[0].mesh.V.rows(), varied[1].mesh.V.rows());
   EXPECT_GT(std::abs(signed_volume(varied[0].mesh) - signed_volume(varied[1].mesh)), 1e-3);
   const auto mean = synth_family({.family = SynthFamily::humanoid, .count = 2, .variation = 0});

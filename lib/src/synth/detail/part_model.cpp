@@ -90,12 +90,13 @@ double PartModel::min_radius() const {
 
 namespace {
 
-Vec3 gradient(const PartModel& model, const Vec3& p, double eps) {
+// Forward-difference gradient at `p`, where the value `fp` is already known.
+Vec3 gradient(const PartModel& model, const Vec3& p, double fp, double eps) {
   Vec3 g;
   for (int i = 0; i < 3; ++i) {
-    Vec3 d = Vec3::Zero();
-    d[i] = eps;
-    g[i] = (model(p + d) - model(p - d)) / (2 * eps);
+    Vec3 q = p;
+    q[i] += eps;
+    g[i] = (model(q) - fp) / eps;
   }
   return g;
 }
@@ -129,13 +130,12 @@ Mesh smooth_on_surface(const Mesh& mesh, const PartModel& model, int iterations,
       Vec3 move = 0.5 * (centroid - p);
       move -= move.dot(n) * n;
       Vec3 q = p + move;
-      for (int step = 0; step < 2; ++step) {
-        const Vec3 g = gradient(model, q, eps);
+      {  // one Newton step: the tangential move leaves q within O(h^2) of the surface
+        const double fq = model(q);
+        const Vec3 g = gradient(model, q, fq, eps);
         const double g2 = g.squaredNorm();
-        if (!(g2 > 1e-12)) break;
-        const Vec3 delta = model(q) / g2 * g;
-        if (delta.norm() > h) break;  // far off the surface: keep the tangential move only
-        q -= delta;
+        const Vec3 delta = g2 > 1e-12 ? Vec3(fq / g2 * g) : Vec3::Zero();
+        if (delta.norm() <= h) q -= delta;  // else far off the surface: keep the tangential move
       }
       next.V.row(v) = q.transpose();
     }

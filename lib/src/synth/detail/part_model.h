@@ -44,9 +44,9 @@ struct PartModel {
 double distance(const Primitive& prim, const Vec3& p);
 
 /// Moves every vertex `iterations` times halfway to the centroid of its neighbours within the
-/// tangent plane, then projects it back onto the zero set of `model` (two Newton steps with a
-/// central-difference gradient of step `h`). Connectivity is unchanged, so the mesh stays closed
-/// and manifold; an iteration that would flip or collapse a triangle is not applied.
+/// tangent plane, then projects it back onto the zero set of `model` (one Newton step with a
+/// forward-difference gradient of step h / 10). Connectivity is unchanged, so the mesh stays closed
+/// and manifold; a vertex move that would flip or collapse a triangle is undone.
 Mesh smooth_on_surface(const Mesh& mesh, const PartModel& model, int iterations, double h);
 
 }  // namespace cosk::synth_detail
