@@ -127,16 +127,25 @@ class Collapser {
   }
 
   void run() {
-    for (int i = 0; i < nv_; ++i)
-      for (int j : adj_[i]) push(i, j);
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), Later{});
-      const Candidate c = heap_.back();
-      heap_.pop_back();
-      if (!alive_[c.from] || !alive_[c.to]) continue;
-      if (stamp_[c.from] != c.stamp_from || stamp_[c.to] != c.stamp_to) continue;
-      if (!adjacent(c.from, c.to) || !has_face(c.from, c.to)) continue;
-      collapse(c.from, c.to);
+    // First pass: never close a cycle of finished (face-less) skeleton edges; such a loop went
+    // around a handle. A second pass without that guard clears any faces the first one left.
+    for (const bool protect : {params_.protect_cycles, false}) {
+      if (!protect && !faces_left()) break;
+      heap_.clear();
+      for (int i = 0; i < nv_; ++i)
+        if (alive_[i])
+          for (int j : adj_[i]) push(i, j);
+      while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), Later{});
+        const Candidate c = heap_.back();
+        heap_.pop_back();
+        if (!alive_[c.from] || !alive_[c.to]) continue;
+        if (stamp_[c.from] != c.stamp_from || stamp_[c.to] != c.stamp_to) continue;
+        if (!adjacent(c.from, c.to) || !has_face(c.from, c.to)) continue;
+        if (protect && closes_skeleton_cycle(c.from, c.to)) continue;
+        collapse(c.from, c.to);
+      }
+      if (!protect) break;
     }
   }
 
@@ -196,6 +205,24 @@ class Collapser {
     if (!has_face(i, j)) return;
     heap_.push_back({cost(i, j), i, j, stamp_[i], stamp_[j]});
     std::push_heap(heap_.begin(), heap_.end(), Later{});
+  }
+
+  /// True when i and j share a neighbour k joined to both by face-less edges: merging i into j
+  /// would then close the loop i-j-k of finished skeleton edges and lose a cycle.
+  bool closes_skeleton_cycle(int i, int j) const {
+    const auto& a = adj_[i];
+    const auto& b = adj_[j];
+    size_t p = 0, q = 0;
+    while (p < a.size() && q < b.size()) {
+      if (a[p] < b[q]) ++p;
+      else if (b[q] < a[p]) ++q;
+      else {
+        const int k = a[p];
+        if (!has_face(i, k) && !has_face(j, k)) return true;
+        ++p, ++q;
+      }
+    }
+    return false;
   }
 
   bool adjacent(int i, int j) const {

@@ -12,6 +12,7 @@ namespace cosk {
 struct CollapseParams {
   double shape_weight = 1.0;     ///< w_a, weight of the shape (line-quadric) cost, unitless
   double sampling_weight = 0.1;  ///< w_b, weight of the sampling (edge-length) cost, unitless
+  bool protect_cycles = true;    ///< refuse collapses that close a loop of face-less edges
   std::string name;              ///< shape name used in error messages (may be empty)
 };
 
@@ -24,6 +25,11 @@ struct CollapseParams {
 /// and F_b = |v_i - v_j| * sum_k |v_i - v_k| over the neighbours k of i. Only edges with at least
 /// one incident face are collapsed; edges left without faces are the skeleton's edges. A half-edge
 /// collapse never disconnects the complex, so the graph is connected for a connected input.
+/// Cycles: a collapse can only lose 1-cycles, never create them. Collapsing i->j when i and j
+/// share a neighbour k whose edges to both are already face-less (finished skeleton edges) would
+/// shrink the skeleton loop i-j-k around a handle to nothing; with `protect_cycles` such
+/// collapses are refused (short loops around a tube, which must vanish, still have faces then).
+/// Faces that only refused collapses could remove are cleared by a second, unguarded pass.
 /// Deterministic: the queue orders by (cost, i, j); stale entries are discarded lazily.
 ///
 /// \param contracted `#V x 3` contracted positions with the original mesh's faces (`#F x 3`);
