@@ -123,6 +123,93 @@ Skeleton prune_spurs(const Skeleton& in, const MatX3d& surface, double ball_fact
   return s;
 }
 
+/// Splits long skeleton edges so the graph has about `wanted` nodes, each new node owning the
+/// vertices (mapped to the edge's end nodes) whose contracted positions project onto its part
+/// of the edge. Nodes without vertices are never created, so every node stays used; the
+/// refinement then centres the new nodes in their own mesh regions instead of leaving them on
+/// the chord. Topology is unchanged (edges are only subdivided).
+Skeleton densify(const Skeleton& in, const MatX3d& contracted, int wanted) {
+  const auto nn = static_cast<int>(in.nodes.rows());
+  const auto ne = static_cast<int>(in.edges.rows());
+  double total = 0;
+  for (int e = 0; e < ne; ++e)
+    total += (in.nodes.row(in.edges(e, 1)) - in.nodes.row(in.edges(e, 0))).norm();
+  if (ne == 0 || wanted <= nn || !(total > 0)) return in;
+  const double spacing = total / wanted;
+  std::vector<std::vector<int>> incident(static_cast<size_t>(nn));
+  for (int e = 0; e < ne; ++e) {
+    incident[in.edges(e, 0)].push_back(e);
+    incident[in.edges(e, 1)].push_back(e);
+  }
+  // Each vertex goes to the incident edge of its node it projects onto most closely, with its
+  // parameter t measured from edges(e,0) to edges(e,1).
+  const auto nv = in.vertex_to_node.size();
+  std::vector<int> vertex_edge(static_cast<size_t>(nv), -1);
+  std::vector<double> vertex_t(static_cast<size_t>(nv), 0.0);
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    const Vec3 p = contracted.row(v).transpose();
+    double best = INFINITY;
+    for (int e : incident[in.vertex_to_node(v)]) {
+      const Vec3 a = in.nodes.row(in.edges(e, 0)).transpose();
+      const Vec3 d = in.nodes.row(in.edges(e, 1)).transpose() - a;
+      const double len2 = d.squaredNorm();
+      if (!(len2 > 0)) continue;
+      const double t = (p - a).dot(d) / len2;
+      if (t <= 0 || t >= 1) continue;
+      const double dist = (p - (a + t * d)).squaredNorm();
+      if (dist < best) best = dist, vertex_edge[v] = e, vertex_t[v] = t;
+    }
+  }
+  std::vector<std::vector<Eigen::Index>> edge_vertices(static_cast<size_t>(ne));
+  for (Eigen::Index v = 0; v < nv; ++v)
+    if (vertex_edge[v] >= 0) edge_vertices[vertex_edge[v]].push_back(v);
+
+  std::vector<Vec3> nodes;
+  for (int n = 0; n < nn; ++n) nodes.push_back(in.nodes.row(n).transpose());
+  Eigen::VectorXi v2n = in.vertex_to_node;
+  std::vector<std::array<int, 2>> edges;
+  for (int e = 0; e < ne; ++e) {
+    const int a = in.edges(e, 0), b = in.edges(e, 1);
+    const Vec3 pa = nodes[a], pb = nodes[b];
+    const int pieces = static_cast<int>(std::floor((pb - pa).norm() / spacing));
+    if (pieces < 2) {
+      edges.push_back({a, b});
+      continue;
+    }
+    // Bin k in [0, pieces]: 0 stays with a, `pieces` with b, the others become new nodes.
+    std::vector<std::vector<Eigen::Index>> bins(static_cast<size_t>(pieces + 1));
+    for (Eigen::Index v : edge_vertices[e]) {
+      const int k = std::clamp(static_cast<int>(std::lround(vertex_t[v] * pieces)), 0, pieces);
+      bins[k].push_back(v);
+    }
+    int prev = a;
+    for (int k = 1; k < pieces; ++k) {
+      if (bins[k].empty()) continue;
+      double t = 0;
+      for (Eigen::Index v : bins[k]) t += vertex_t[v];
+      t /= static_cast<double>(bins[k].size());
+      const int id = static_cast<int>(nodes.size());
+      nodes.push_back(pa + t * (pb - pa));
+      for (Eigen::Index v : bins[k]) v2n(v) = id;
+      edges.push_back({prev, id});
+      prev = id;
+    }
+    for (Eigen::Index v : bins[0]) v2n(v) = a;
+    for (Eigen::Index v : bins[pieces]) v2n(v) = b;
+    edges.push_back({prev, b});
+  }
+  // A vertex re-binned to the other end node keeps every old node used only if that node still
+  // owns its own survivor; the survivor's t is 0 or 1 (it sits on the node), so it never moves.
+  Skeleton out;
+  out.nodes.resize(static_cast<Eigen::Index>(nodes.size()), 3);
+  for (size_t i = 0; i < nodes.size(); ++i) out.nodes.row(static_cast<Eigen::Index>(i)) = nodes[i];
+  out.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  for (size_t e = 0; e < edges.size(); ++e)
+    out.edges.row(static_cast<Eigen::Index>(e)) << edges[e][0], edges[e][1];
+  out.vertex_to_node = v2n;
+  return out;
+}
+
 }  // namespace
 
 Skeleton extract_skeleton_contraction(const Mesh& mesh, const ContractionParams& params) {
@@ -203,6 +290,7 @@ Skeleton extract_skeleton_contraction(const Mesh& mesh, const ContractionParams&
   Skeleton skeleton = collapse_to_graph(
       work, {.shape_weight = params.shape_weight, .sampling_weight = params.sampling_weight,
              .name = name});
+  if (params.densify_nodes > 0) skeleton = densify(skeleton, work.V, params.densify_nodes);
 
   if (params.refine_embedding) {
     const auto nn = skeleton.nodes.rows();

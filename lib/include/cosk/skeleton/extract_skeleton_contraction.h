@@ -21,6 +21,8 @@ struct ContractionParams {
   double cotangent_clamp = 1e3;        ///< cotangents clamped to [-c, c] on degenerate triangles
   double shape_weight = 1.0;           ///< w_a of the connectivity surgery, unitless
   double sampling_weight = 0.1;        ///< w_b of the connectivity surgery, unitless
+  int densify_nodes = 300;             ///< split long edges toward about this many nodes before
+                                       ///< refinement (0: off), count
   bool refine_embedding = true;        ///< re-centre nodes in their mesh region (Au §6)
   bool keep_nodes_inside = true;       ///< pull refined nodes that left the mesh back toward
                                        ///< their contracted position (winding-number test)
@@ -39,11 +41,16 @@ struct ContractionParams {
 ///    clamped cotangents; W_L *= s_L (capped), W_H,i = W_H0 sqrt(A0_i / A_i) from the one-ring
 ///    areas. Stops when the area ratio drops below `area_ratio_stop` or after `max_iterations`.
 /// 2. Connectivity surgery (§5): `collapse_to_graph` on the contracted mesh.
-/// 3. Embedding refinement (§6): each node moves by the area-weighted mean displacement
+/// 3. Densification (not in Au et al.): edges longer than total length / `densify_nodes` are
+///    split; each new node takes the vertices of the edge's end nodes whose contracted positions
+///    project onto its part of the edge, so the refinement centres it in its own mesh region
+///    instead of leaving long chords that cut through concave parts. Every node keeps at least
+///    one vertex.
+/// 4. Embedding refinement (§6): each node moves by the area-weighted mean displacement
 ///    (original - contracted position) of the vertices mapped to it, i.e. toward the centre of
 ///    its local mesh region; a node that this moves out of the mesh is pulled back toward its
 ///    contracted position (`keep_nodes_inside`).
-/// 4. Spur removal (`spur_ball_factor`): a leaf branch whose leaf lies within about the
+/// 5. Spur removal (`spur_ball_factor`): a leaf branch whose leaf lies within about the
 ///    junction's maximal ball (distance to the junction < factor * the junction's distance to
 ///    the nearest surface vertex) is contraction noise, e.g. a forked end cap; its nodes are
 ///    merged into the junction (their vertices follow), shortest first. Junctions keep degree
