@@ -16,7 +16,8 @@ namespace {
 
 using Quadric = Eigen::Matrix4d;
 
-/// One queued half-edge collapse `from -> to`, valid while both vertices keep their stamps.
+/// One queued half-edge collapse `from -> to`, valid while `from` keeps its out-stamp (its
+/// quadric and edge lengths) and `to` its in-stamp (its quadric).
 struct Candidate {
   double cost;
   int from, to;
@@ -94,7 +95,8 @@ class Collapser {
         quadric_(static_cast<size_t>(nv_), Quadric::Zero()),
         parent_(static_cast<size_t>(nv_)),
         alive_(static_cast<size_t>(nv_), 1),
-        stamp_(static_cast<size_t>(nv_), 0),
+        out_stamp_(static_cast<size_t>(nv_), 0),
+        in_stamp_(static_cast<size_t>(nv_), 0),
         mark_(static_cast<size_t>(nv_), 0) {
     for (int v = 0; v < nv_; ++v) pos_[v] = mesh.V.row(v).transpose();
     std::iota(parent_.begin(), parent_.end(), 0);
@@ -140,7 +142,7 @@ class Collapser {
         const Candidate c = heap_.back();
         heap_.pop_back();
         if (!alive_[c.from] || !alive_[c.to]) continue;
-        if (stamp_[c.from] != c.stamp_from || stamp_[c.to] != c.stamp_to) continue;
+        if (out_stamp_[c.from] != c.stamp_from || in_stamp_[c.to] != c.stamp_to) continue;
         if (!adjacent(c.from, c.to) || !has_face(c.from, c.to)) continue;
         if (protect && closes_skeleton_cycle(c.from, c.to)) continue;
         collapse(c.from, c.to);
@@ -203,7 +205,7 @@ class Collapser {
 
   void push(int i, int j) {
     if (!has_face(i, j)) return;
-    heap_.push_back({cost(i, j), i, j, stamp_[i], stamp_[j]});
+    heap_.push_back({cost(i, j), i, j, out_stamp_[i], in_stamp_[j]});
     std::push_heap(heap_.begin(), heap_.end(), Later{});
   }
 
@@ -309,19 +311,20 @@ class Collapser {
     parent_[i] = j;
     alive_[i] = 0;
 
-    // Costs changed for j (its quadric and edges) and for i's old neighbours (their edges).
+    // Costs out of j and out of i's old neighbours changed (edges, and j's quadric); costs into
+    // j changed (its quadric). Costs into the other neighbours did not.
     std::vector<int> changed = {j};
     for (int k : old_neighbours)
       if (k != j) changed.push_back(k);
+    ++in_stamp_[j];
     for (int s : changed) {
-      ++stamp_[s];
+      ++out_stamp_[s];
       mark_[s] = 1;
     }
     for (int s : changed)
-      for (int m : adj_[s]) {
-        push(s, m);
-        if (!mark_[m]) push(m, s);
-      }
+      for (int m : adj_[s]) push(s, m);
+    for (int m : adj_[j])
+      if (!mark_[m]) push(m, j);
     for (int s : changed) mark_[s] = 0;
   }
 
@@ -335,7 +338,8 @@ class Collapser {
   std::vector<Quadric> quadric_;
   std::vector<int> parent_;
   std::vector<char> alive_;
-  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint32_t> out_stamp_;
+  std::vector<std::uint32_t> in_stamp_;
   std::vector<char> mark_;
   std::vector<Candidate> heap_;
 };
