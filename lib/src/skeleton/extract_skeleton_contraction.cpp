@@ -306,26 +306,39 @@ Skeleton extract_skeleton_contraction(const Mesh& mesh, const ContractionParams&
       if (weight(n) > 0) skeleton.nodes.row(n) += shift.row(n) / weight(n);
     if (params.keep_nodes_inside) {
       // A node whose region is a small surface patch (a spur's tip) can be shifted onto or past
-      // the surface: move it back toward its contracted position, first candidate inside wins.
+      // the surface, and a contracted curve can cut a corner outside: try, in order, points from
+      // the refined toward the contracted position, the centroid of the node's original
+      // vertices, and from that centroid toward the contracted position; first one inside wins.
       const Mesh shape{original, work.F};
       const std::vector<bool> inside = points_inside_mesh(shape, skeleton.nodes);
       std::vector<Eigen::Index> outside;
       for (Eigen::Index n = 0; n < nn; ++n)
         if (!inside[static_cast<size_t>(n)]) outside.push_back(n);
-      constexpr int steps = 4;
-      MatX3d candidates(static_cast<Eigen::Index>(outside.size()) * steps, 3);
-      for (size_t k = 0; k < outside.size(); ++k)
+      MatX3d centroid = MatX3d::Zero(nn, 3);
+      Eigen::VectorXd count = Eigen::VectorXd::Zero(nn);
+      for (Eigen::Index v = 0; v < nv; ++v) {
+        centroid.row(skeleton.vertex_to_node(v)) += original.row(v);
+        count(skeleton.vertex_to_node(v)) += 1;
+      }
+      constexpr int steps = 4, per_node = 2 * steps + 1;
+      MatX3d candidates(static_cast<Eigen::Index>(outside.size()) * per_node, 3);
+      for (size_t k = 0; k < outside.size(); ++k) {
+        const Eigen::Index n = outside[k], row = static_cast<Eigen::Index>(k) * per_node;
+        const Eigen::RowVector3d refined = skeleton.nodes.row(n), contracted = contracted_nodes.row(n);
+        const Eigen::RowVector3d middle = centroid.row(n) / std::max(1.0, count(n));
         for (int t = 1; t <= steps; ++t) {
-          const Eigen::Index n = outside[k];
-          candidates.row(static_cast<Eigen::Index>(k) * steps + t - 1) =
-              skeleton.nodes.row(n) +
-              (static_cast<double>(t) / steps) * (contracted_nodes.row(n) - skeleton.nodes.row(n));
+          const double u = static_cast<double>(t) / steps;
+          candidates.row(row + t - 1) = refined + u * (contracted - refined);
+          candidates.row(row + steps + t) = middle + u * (contracted - middle);
         }
+        candidates.row(row + steps) = middle;
+      }
       const std::vector<bool> ok = points_inside_mesh(shape, candidates);
       for (size_t k = 0; k < outside.size(); ++k)
-        for (int t = 0; t < steps; ++t)
-          if (ok[k * steps + static_cast<size_t>(t)]) {
-            skeleton.nodes.row(outside[k]) = candidates.row(static_cast<Eigen::Index>(k * steps) + t);
+        for (int t = 0; t < per_node; ++t)
+          if (ok[k * per_node + static_cast<size_t>(t)]) {
+            skeleton.nodes.row(outside[k]) =
+                candidates.row(static_cast<Eigen::Index>(k * per_node) + t);
             break;
           }
     }
