@@ -11,3 +11,8 @@ endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
 cosk_add_bench(bench_skeleton_contraction skeleton_contraction_bench.cpp)
+
+# Skeleton quality report on given meshes (a measurement tool, not a timing benchmark).
+add_executable(skeleton_quality skeleton_quality.cpp)
+target_link_libraries(skeleton_quality PRIVATE cosk::cosk cosk_warnings)
+set_target_properties(skeleton_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
