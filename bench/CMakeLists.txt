@@ -33,3 +33,9 @@ cosk_add_bench(bench_family family_bench.cpp)
 # io: our readers vs OpenMesh's on the same files; validation and mesh_info scaling.
 cosk_add_bench(bench_io io_bench.cpp)
 target_link_libraries(bench_io PRIVATE OpenMeshCore)
+cosk_add_bench(bench_skeleton_contraction skeleton_contraction_bench.cpp)
+
+# Skeleton quality report on given meshes (a measurement tool, not a timing benchmark).
+add_executable(skeleton_quality skeleton_quality.cpp)
+target_link_libraries(skeleton_quality PRIVATE cosk::cosk cosk_warnings)
+set_target_properties(skeleton_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
