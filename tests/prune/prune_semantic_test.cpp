@@ -34,6 +34,19 @@ TEST(PruneSemantic, FixesWrongLabelsOnEveryArmOfAStar) {
   EXPECT_EQ(prune_semantic(s, labels), truth);
 }
 
+TEST(PruneSemantic, RepairsScatteredLabelNoiseOnAStar) {
+  const Skeleton s = test::star(4, 25);  // arm a = edges 25a .. 25a+24
+  Eigen::VectorXi truth(100);
+  for (int e = 0; e < 100; ++e) truth(e) = e / 25;
+  Eigen::VectorXi noisy = truth;
+  for (int e : {3, 11, 19, 30, 41, 57, 66, 78, 85, 97}) noisy(e) = (truth(e) + 1 + e % 3) % 4;
+  const Eigen::VectorXi out = prune_semantic(s, noisy);
+  EXPECT_EQ((out.array() != truth.array()).count(), 0);
+  // with fewer steps than noisy edges, every step still repairs one
+  const Eigen::VectorXi part = prune_semantic(s, noisy, {.fraction = 0.05});
+  EXPECT_EQ((part.array() != truth.array()).count(), 5);
+}
+
 TEST(PruneSemantic, FillsUnknownLabelsFromNeighboursAndRemovesNothing) {
   const Skeleton s = test::chain(10);
   Eigen::VectorXi labels(10);
