@@ -1,8 +1,11 @@
 // Family clustering (affinities -> AASC -> k-means) on synthetic planted histograms of 2k, 20k
 // and 100k skeleton edges (100 edges per shape, 4 parts, one pure-noise descriptor), and the
 // affinity stage alone, dense vs kNN-sparse at 2k edges. Reports peak resident memory
-// (ru_maxrss, MiB) of the process after each case. Run in Release:
-//   build/bench/bench_family --benchmark_filter=Cluster
+// (ru_maxrss, MiB) of the process after each case; CPU time is the whole process's (all threads).
+// Run in Release:
+//   build/bench/bench_family --benchmark_filter='ClusterFamily/2000/'   (2k; 20000/, 100000/)
+//   build/bench/bench_family --benchmark_filter='Affinities|Aasc'       (dense vs sparse at 2k)
+#include <cosk/family/aasc.h>
 #include <cosk/family/cluster_family.h>
 #include <cosk/family/compute_affinities.h>
 
@@ -48,6 +51,8 @@ BENCHMARK(BM_ClusterFamily)
     ->Arg(20000)
     ->Arg(100000)
     ->Unit(benchmark::kSecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
     ->Iterations(1);
 
 void BM_Affinities(benchmark::State& state) {
@@ -60,7 +65,29 @@ void BM_Affinities(benchmark::State& state) {
   state.SetLabel(state.range(0) != 0 ? "dense" : "knn-sparse");
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
-BENCHMARK(BM_Affinities)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Affinities)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// AASC alone on the same 2k edges, dense vs kNN-sparse affinities.
+void BM_Aasc(benchmark::State& state) {
+  const Eigen::MatrixXd rows = cosk::test::stacked_rows(family_of(2000));
+  const cosk::Affinities A =
+      cosk::compute_affinities(rows, {.dense_max_rows = state.range(0) != 0 ? 3000 : 0});
+  int iterations = 0;
+  for (auto _ : state) iterations = cosk::aasc(A, {.clusters = 4}).iterations;
+  state.SetLabel(state.range(0) != 0 ? "dense" : "knn-sparse");
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_Aasc)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 

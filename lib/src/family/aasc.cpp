@@ -67,21 +67,20 @@ struct Embedding {
 
 Embedding embed(const Affinities& A, const Weights& alpha,
                 const std::array<Eigen::VectorXd, K>& degrees, const Eigen::MatrixXd* warm,
-                const AascParams& params) {
+                const AascParams& params, Eigen::MatrixXd& dense_W) {
   const Eigen::Index m = A.rows;
   Eigen::VectorXd degree = Eigen::VectorXd::Zero(m);
   for (int k = 0; k < K; ++k) degree += alpha[k] * degrees[k];
   const double regulariser = 1e-12 * std::max(degree.mean(), 1e-300);
   const Eigen::VectorXd scale = (degree.array() + regulariser).rsqrt().matrix();
 
-  Eigen::MatrixXd dense_W;
   Eigen::SparseMatrix<double, Eigen::RowMajor> sparse_W;
   if (A.is_sparse) {
     sparse_W.resize(m, m);
     for (int k = 0; k < K; ++k)
       if (alpha[k] > 0.0) sparse_W += alpha[k] * A.sparse[k];
   } else {
-    dense_W = Eigen::MatrixXd::Zero(m, m);
+    dense_W.setZero(m, m);  // the buffer is reused across iterations
     for (int k = 0; k < K; ++k)
       if (alpha[k] > 0.0) dense_W += alpha[k] * A.dense[k];
   }
@@ -270,9 +269,11 @@ AascResult aasc(const Affinities& affinities, const AascParams& params) {
 
   AascResult result;
   Embedding current;
+  Eigen::MatrixXd dense_W;
   bool have = false;
   for (int it = 1; it <= params.max_iterations; ++it) {
-    Embedding next = embed(affinities, alpha_of(beta), degrees, have ? &current.U : nullptr, params);
+    Embedding next = embed(affinities, alpha_of(beta), degrees, have ? &current.U : nullptr, params,
+                           dense_W);
     result.iterations = it;
     bool converged = false;
     if (have) {
@@ -289,9 +290,13 @@ AascResult aasc(const Affinities& affinities, const AascParams& params) {
     const Eigen::VectorXd row_norm2 = current.F.rowwise().squaredNorm();
     const Weights alpha = alpha_of(beta);
     for (int k = 0; k < K; ++k) {
-      const Eigen::MatrixXd WF = affinities.is_sparse
-                                     ? Eigen::MatrixXd(affinities.sparse[k] * current.F)
-                                     : Eigen::MatrixXd(affinities.dense[k] * current.F);
+      Eigen::MatrixXd WF(m, params.clusters);
+      for (int col = 0; col < params.clusters; ++col) {  // matrix-vector: no packing of W
+        if (affinities.is_sparse)
+          WF.col(col).noalias() = affinities.sparse[k] * current.F.col(col);
+        else
+          WF.col(col).noalias() = affinities.dense[k] * current.F.col(col);
+      }
       s[k] = degrees[k].dot(row_norm2);
       c[k] = s[k] - current.F.cwiseProduct(WF).sum();
       total += alpha[k] * s[k];
