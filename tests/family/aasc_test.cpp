@@ -134,6 +134,34 @@ TEST(Aasc, IdenticalAcrossRunsAndThreadCounts) {
   EXPECT_EQ(one.iterations, two.iterations);
 }
 
+TEST(Aasc, RecoversExactlyDisconnectedClusters) {
+  // 4 components without any affinity between them: eigenvalue 0 of the Laplacian has
+  // multiplicity 4, which a single-vector Lanczos solve must still resolve
+  const int C = 4, per = 30, m = C * per;
+  std::vector<int> truth(m);
+  for (const bool sparse : {false, true}) {
+    Affinities A;
+    A.rows = m;
+    A.is_sparse = sparse;
+    test::TestRng rng(5);
+    for (int k = 0; k < descriptor_count; ++k) {
+      Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
+      for (int a = 0; a < m; ++a) {
+        truth[static_cast<size_t>(a)] = a / per;
+        for (int b = 0; b < a; ++b)
+          if (a / per == b / per) W(a, b) = W(b, a) = 0.5 + 0.5 * rng.uniform();
+      }
+      if (sparse)
+        A.sparse[k] = W.sparseView();
+      else
+        A.dense[k] = W;
+    }
+    const AascResult r = aasc(A, {.clusters = C});
+    EXPECT_LT(r.eigenvalues.maxCoeff(), 1e-9);
+    EXPECT_EQ(purity_of(r, truth), 1.0);
+  }
+}
+
 TEST(Aasc, RejectsBadClusterCounts) {
   const Planted p = planted(-1);
   EXPECT_THROW(aasc(p.A, {.clusters = 0}), InvalidInput);
