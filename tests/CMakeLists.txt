@@ -40,6 +40,7 @@ cosk_add_test(test_family
 cosk_add_test(test_prune
   prune/prune_semantic_test.cpp
   prune/prune_skeleton_test.cpp
+  prune/family_chain_test.cpp
 )
 
 # segment
