@@ -113,8 +113,8 @@ Embedding embed(const Affinities& A, const Weights& alpha,
     for (int k = 0; k < K; ++k)
       if (alpha[k] > 0.0) dense_W += alpha[k] * A.dense[k];
   }
-  NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W,
-                                A.is_sparse ? &pattern.W : nullptr, scale);
+  NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W, A.is_sparse ? &pattern.W : nullptr,
+                          scale);
 
   const int nev = params.clusters;
   const int ncv = static_cast<int>(std::min<Eigen::Index>(m, std::max(2 * nev + 10, 30)));
@@ -219,9 +219,10 @@ std::vector<double> lagrange_roots(const std::vector<int>& support, const Weight
 Weights best_beta(const Weights& c, const Weights& s, const Weights& current) {
   Weights best = current;
   double best_value = candidate_objective(current, c, s);
-  const auto consider = [&](const Weights& beta) {
+  const auto consider = [&](Weights beta) {
     const double v = candidate_objective(beta, c, s);
     if (v < best_value - 1e-12 * std::max(1.0, std::abs(best_value))) {
+      for (double& b : beta) b = std::max(b, 0.0);  // round-off below zero
       best_value = v;
       best = beta;
     }
