@@ -59,35 +59,6 @@ class NormalisedAffinityOp {
   mutable Eigen::VectorXd z_;
 };
 
-using SparseRow = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-
-// The union of the sparsity patterns of the W_k, with each W_k's values aligned to it, so
-// W_alpha is a weighted sum of value arrays instead of a sparse matrix sum per iteration.
-struct UnionPattern {
-  SparseRow W;                                   // the pattern; values = the current W_alpha
-  std::array<Eigen::VectorXd, descriptor_count> values;  // W_k on the pattern
-};
-
-UnionPattern union_pattern(const Affinities& A) {
-  UnionPattern u;
-  u.W = SparseRow(A.rows, A.rows);
-  for (int k = 0; k < descriptor_count; ++k) u.W += A.sparse[k];
-  u.W.makeCompressed();
-  const Eigen::Index nnz = u.W.nonZeros();
-  for (int k = 0; k < descriptor_count; ++k) {
-    Eigen::VectorXd& v = u.values[static_cast<size_t>(k)];
-    v = Eigen::VectorXd::Zero(nnz);
-    for (Eigen::Index r = 0; r < A.rows; ++r) {
-      Eigen::Index pos = u.W.outerIndexPtr()[r];
-      for (SparseRow::InnerIterator it(A.sparse[k], r); it; ++it) {
-        while (u.W.innerIndexPtr()[pos] != it.col()) ++pos;  // both sorted; k's ⊆ union
-        v(pos) = it.value();
-      }
-    }
-  }
-  return u;
-}
-
 struct Embedding {
   Eigen::MatrixXd U;  // orthonormal eigenvectors of D^-1/2 W D^-1/2
   Eigen::MatrixXd F;  // D^-1/2 U
@@ -96,24 +67,24 @@ struct Embedding {
 
 Embedding embed(const Affinities& A, const Weights& alpha,
                 const std::array<Eigen::VectorXd, K>& degrees, const Eigen::MatrixXd* warm,
-                const AascParams& params, Eigen::MatrixXd& dense_W, UnionPattern& pattern) {
+                const AascParams& params, Eigen::MatrixXd& dense_W) {
   const Eigen::Index m = A.rows;
   Eigen::VectorXd degree = Eigen::VectorXd::Zero(m);
   for (int k = 0; k < K; ++k) degree += alpha[k] * degrees[k];
   const double regulariser = 1e-12 * std::max(degree.mean(), 1e-300);
   const Eigen::VectorXd scale = (degree.array() + regulariser).rsqrt().matrix();
 
+  Eigen::SparseMatrix<double, Eigen::RowMajor> sparse_W;
   if (A.is_sparse) {
-    Eigen::Map<Eigen::VectorXd> values(pattern.W.valuePtr(), pattern.W.nonZeros());
-    values.setZero();
+    sparse_W.resize(m, m);
     for (int k = 0; k < K; ++k)
-      if (alpha[k] > 0.0) values += alpha[k] * pattern.values[static_cast<size_t>(k)];
+      if (alpha[k] > 0.0) sparse_W += alpha[k] * A.sparse[k];
   } else {
     dense_W.setZero(m, m);  // the buffer is reused across iterations
     for (int k = 0; k < K; ++k)
       if (alpha[k] > 0.0) dense_W += alpha[k] * A.dense[k];
   }
-  NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W, A.is_sparse ? &pattern.W : nullptr,
+  NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W, A.is_sparse ? &sparse_W : nullptr,
                           scale);
 
   const int nev = params.clusters;
@@ -300,12 +271,10 @@ AascResult aasc(const Affinities& affinities, const AascParams& params) {
   AascResult result;
   Embedding current;
   Eigen::MatrixXd dense_W;
-  UnionPattern pattern;
-  if (affinities.is_sparse) pattern = union_pattern(affinities);
   bool have = false;
   for (int it = 1; it <= params.max_iterations; ++it) {
     Embedding next = embed(affinities, alpha_of(beta), degrees, have ? &current.U : nullptr, params,
-                           dense_W, pattern);
+                           dense_W);
     result.iterations = it;
     bool converged = false;
     if (have) {
