@@ -10,3 +10,4 @@ function(cosk_add_bench name)
 endfunction()
 
 cosk_add_bench(bench_synth synth_bench.cpp)
+cosk_add_bench(bench_segment segment_bench.cpp)

@@ -9,6 +9,7 @@
 #include <cosk/mesh/topology.h>
 
 #include <Eigen/Eigenvalues>
+#include <oneapi/tbb/global_control.h>
 
 #include <gtest/gtest.h>
 
@@ -292,4 +293,21 @@ TEST(Cosegment, RecoversSyntheticFamilyPartsFromCoarsePartAxes) {
       EXPECT_GT(ok, raw_ok + 0.02 * area.sum()) << s.name;
     }
   }
+}
+
+TEST(Cosegment, IsIndependentOfTheThreadCount) {
+  const std::vector<SynthShape> shapes =
+      synth_family({.family = SynthFamily::quadruped, .count = 1, .seed = 9});
+  const CoSkeleton cs = part_axis_coskeleton(shapes[0].mesh, shapes[0].face_label);
+  const int parts = static_cast<int>(shapes[0].part_names.size());
+  Eigen::VectorXi one, two;
+  {
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+    one = cosegment(shapes[0].mesh, cs, parts).face_label;
+  }
+  {
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 2);
+    two = cosegment(shapes[0].mesh, cs, parts).face_label;
+  }
+  EXPECT_EQ(one, two);
 }
