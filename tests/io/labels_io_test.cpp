@@ -63,6 +63,7 @@ TEST(ReadFaceLabels, RejectsGarbageNamingTheFile) {
   expect_invalid("\n\n", 2, "no labels");
   expect_invalid("a\n1 2.5\n", 3, "not a face id");
   EXPECT_THROW(read_face_labels(cosk::test::scratch_dir() / "missing.txt"), IoError);
+  EXPECT_THROW(read_face_labels(write("huge_labels.txt", "a\n99999999999\n")), InvalidInput);
 }
 
 TEST(ReadFaceLabels, CoversEveryFaceOfThePlierFamily) {

@@ -10,6 +10,8 @@
 namespace cosk {
 namespace {
 
+constexpr long long max_unbounded_faces = 100'000'000;  // largest id accepted without face_count
+
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return {};
@@ -71,6 +73,9 @@ FaceLabels read_face_labels(const std::filesystem::path& file, const ReadFaceLab
   if (count < 0) {
     count = 0;
     for (const auto& [label, id] : listed) count = std::max(count, id);
+    if (count > max_unbounded_faces)
+      throw InvalidInput(with_context(ctx, "face id " + std::to_string(count) +
+                                               " is implausibly large (give the face count)"));
   }
   FaceLabels result;
   result.names = std::move(names);

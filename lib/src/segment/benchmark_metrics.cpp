@@ -155,6 +155,8 @@ BenchmarkScores benchmark_metrics(const Mesh& mesh, const Eigen::VectorXi& segme
   const Eigen::Index nf = mesh.F.rows();
   if (nf == 0) throw InvalidInput("benchmark metrics: empty mesh");
   if (references.empty()) throw InvalidInput("benchmark metrics: no reference segmentation");
+  if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= mesh.V.rows())
+    throw InvalidInput("benchmark metrics: face refers to a missing vertex");
   if (segmentation.size() != nf)
     throw InvalidInput("benchmark metrics: " + std::to_string(segmentation.size()) +
                        " labels for " + std::to_string(nf) + " faces");

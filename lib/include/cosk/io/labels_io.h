@@ -21,6 +21,7 @@ struct FaceLabels {
 
 struct ReadFaceLabelsParams {
   int face_count = -1;              ///< faces of the mesh (count); -1: the largest listed id
+                                    ///< (at most 10^8)
   bool require_every_face = false;  ///< throw when a face is not listed (instead of label -1)
 };
 
