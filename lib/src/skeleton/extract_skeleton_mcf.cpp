@@ -13,8 +13,6 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -81,7 +79,7 @@ MatX3d shrinking_ball_poles(const Mesh& mesh, double separation_angle, std::vect
 
   MatX3d poles(nv, 3);
   ok.assign(static_cast<size_t>(nv), 0);
-  constexpr double initial_radius = 1.0;  // the whole (unit-diagonal) shape
+  constexpr double initial_radius = 0.5;  // no medial ball is wider than half the diagonal
   const double cos_separation = std::cos(separation_angle * std::numbers::pi / 180.0);
   tbb::parallel_for(Eigen::Index{0}, nv, [&](Eigen::Index i) {
     const Vec3 p = S.row(i);
@@ -200,7 +198,6 @@ void contract_geometry(Flow& s, const McfParams& p) {
   // rows of L for free vertices: weights w_ij = cot a + cot b (CGAL's convention)
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(static_cast<size_t>(n) * 8);
-  MatX3d rhs = MatX3d::Zero(n, 3);   // -L_fc * x_c, then normal-equation terms
   MatX3d lfc = MatX3d::Zero(n, 3);
   for (int i = 0; i < n; ++i) {
     const VH v(free_vertices[static_cast<size_t>(i)]);
@@ -218,28 +215,40 @@ void contract_geometry(Flow& s, const McfParams& p) {
     }
     trip.emplace_back(i, i, diag);
   }
-  Eigen::SparseMatrix<double> L(n, n);
-  L.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SparseMatrix<double> Lt = L.transpose();
-  Eigen::SparseMatrix<double> A = Lt * L;
+  // Quasi-definite augmented system [[-I, L], [L^T, D]] [y; x] = [-L_fc x_c; D b]: the same
+  // solution as the normal equations (L^T L + D) x = D b - L^T L_fc x_c, with the 1-ring
+  // sparsity of L instead of the 2-ring of L^T L (far less fill in the factorisation); a
+  // quasi-definite matrix has an LDL^T factorisation under any symmetric ordering.
   const double wh2 = p.omega_h * p.omega_h, wp2 = p.omega_p * p.omega_p;
-  rhs = -(Lt * lfc);
+  std::vector<Eigen::Triplet<double>> big;
+  big.reserve(2 * trip.size() + 2 * static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) big.emplace_back(i, i, -1.0);
+  for (const auto& t : trip) {
+    big.emplace_back(t.row(), n + t.col(), t.value());  // L
+    big.emplace_back(n + t.col(), t.row(), t.value());  // L^T
+  }
+  Eigen::MatrixXd B(2 * n, 3);
+  B.topRows(n) = -lfc;
   for (int i = 0; i < n; ++i) {
     const int vi = free_vertices[static_cast<size_t>(i)];
     double d = wh2;
-    rhs.row(i) += wh2 * to_eigen(m.point(VH(vi))).transpose();
+    Vec3 b = wh2 * to_eigen(m.point(VH(vi)));
     if (p.medially_centred && s.has_pole[static_cast<size_t>(vi)]) {
       d += wp2;
-      rhs.row(i) += wp2 * s.pole[static_cast<size_t>(vi)].transpose();
+      b += wp2 * s.pole[static_cast<size_t>(vi)];
     }
-    A.coeffRef(i, i) += d;
+    big.emplace_back(n + i, n + i, d);
+    B.row(n + i) = b.transpose();
   }
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  Eigen::SparseMatrix<double> K(2 * n, 2 * n);
+  K.setFromTriplets(big.begin(), big.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
   if (solver.info() != Eigen::Success)
     throw SolverError(with_context(p.name, "mean curvature flow: factorisation failed"));
-  Eigen::MatrixXd X = solver.solve(Eigen::MatrixXd(rhs));
-  if (solver.info() != Eigen::Success || !X.allFinite())
+  const Eigen::MatrixXd Y = solver.solve(B);
+  if (solver.info() != Eigen::Success || !Y.allFinite())
     throw SolverError(with_context(p.name, "mean curvature flow: solve failed"));
+  const auto X = Y.bottomRows(n);
   for (int i = 0; i < n; ++i)
     m.set_point(VH(free_vertices[static_cast<size_t>(i)]), {X(i, 0), X(i, 1), X(i, 2)});
 }
@@ -296,16 +305,18 @@ int collapse_short_edges(Flow& s, double min_len) {
 /// Splits edges whose two opposite angles exceed the threshold (CGAL's split_flat_triangles).
 int split_flat_triangles(Flow& s, double alpha, int max_passes) {
   OMesh& m = s.m;
+  const double cos_alpha = std::cos(alpha);
   int total = 0;
   for (int pass = 0; pass < max_passes; ++pass) {
-    auto opposite_angle = [&](HH h) {
-      if (m.is_boundary(h)) return -1.0;
+    // cosine of the angle opposite halfedge h (2: no angle, never split)
+    auto opposite_cos = [&](HH h) {
+      if (m.is_boundary(h)) return 2.0;
       const Vec3 a = to_eigen(m.point(m.from_vertex_handle(h)));
       const Vec3 b = to_eigen(m.point(m.to_vertex_handle(h)));
       const Vec3 o = to_eigen(m.point(m.to_vertex_handle(m.next_halfedge_handle(h))));
-      const double la = (a - o).norm(), lb = (b - o).norm();
-      if (la < 1e-7 || lb < 1e-7 || (a - b).norm() < 1e-7) return -1.0;
-      return std::acos(std::clamp((a - o).dot(b - o) / (la * lb), -1.0, 1.0));
+      const double la = (a - o).squaredNorm(), lb = (b - o).squaredNorm();
+      if (la < 1e-14 || lb < 1e-14 || (a - b).squaredNorm() < 1e-14) return 2.0;
+      return (a - o).dot(b - o) / std::sqrt(la * lb);
     };
     struct Split {
       EH e;
@@ -314,9 +325,11 @@ int split_flat_triangles(Flow& s, double alpha, int max_passes) {
     std::vector<Split> todo;
     for (auto e : m.edges()) {
       const HH h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
-      const double a0 = opposite_angle(h0), a1 = opposite_angle(h1);
-      if (a0 < alpha || a1 < alpha) continue;
-      const HH hk = a0 > a1 ? h0 : h1;
+      const double c0 = opposite_cos(h0);
+      if (c0 > cos_alpha) continue;
+      const double c1 = opposite_cos(h1);
+      if (c1 > cos_alpha) continue;
+      const HH hk = c0 < c1 ? h0 : h1;  // the larger angle
       const Vec3 ps = to_eigen(m.point(m.from_vertex_handle(h0)));
       const Vec3 pt = to_eigen(m.point(m.to_vertex_handle(h0)));
       const Vec3 pk = to_eigen(m.point(m.to_vertex_handle(m.next_halfedge_handle(hk))));
@@ -446,12 +459,6 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
   if (p.medially_centred && p.omega_p > 0) {
     const MatX3d poles = shrinking_ball_poles(unit, p.separation_angle, s.has_pole);
     for (size_t i = 0; i < nv; ++i) s.pole[i] = poles.row(static_cast<Eigen::Index>(i));
-    if (std::getenv("COSK_MCF_DEBUG")) {
-      std::vector<double> d; size_t okc = 0;
-      for (size_t i = 0; i < nv; ++i) if (s.has_pole[i]) { ++okc; d.push_back((s.pole[i] - unit.V.row(static_cast<Eigen::Index>(i)).transpose()).norm()); }
-      std::sort(d.begin(), d.end());
-      if (!d.empty()) std::fprintf(stderr, "poles ok %zu/%zu  r p10 %g p50 %g p90 %g\n", okc, nv, d[d.size()/10], d[d.size()/2], d[d.size()*9/10]);
-    }
   }
 
   const double alpha = p.max_triangle_angle * std::numbers::pi / 180.0;
@@ -465,10 +472,6 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
     split_flat_triangles(s, alpha, 10);
     detect_degeneracies(s, p.min_edge_length);
     const double area = total_area(s.m);
-    if (std::getenv("COSK_MCF_DEBUG")) {
-      size_t nvv = 0, nfix = 0; for (auto v : s.m.vertices()) { ++nvv; nfix += s.fixed[static_cast<size_t>(v.idx())]; }
-      std::fprintf(stderr, "it %d area %g nv %zu fixed %zu nf %zu\n", it, area / original_area, nvv, nfix, s.m.n_faces());
-    }
     if (!std::isfinite(area))
       throw SolverError(with_context(p.name, "mean curvature flow diverged"));
     if (std::abs(last_area - area) / original_area < p.area_variation) break;

@@ -30,8 +30,12 @@ struct McfParams {
 /// Extracts a curve skeleton by mean curvature flow.
 ///
 /// Each iteration solves the implicit step min ||L V'||^2 + w_H^2 ||V' - V||^2 +
-/// w_P^2 ||V' - P||^2 (cotangent Laplacian L of the current mesh, medial points P, sparse normal
-/// equations with Eigen::SimplicialLDLT), then remeshes: edges shorter than `min_edge_length`
+/// w_P^2 ||V' - P||^2 (cotangent Laplacian L of the current mesh with CGAL's clamped,
+/// non-negative weights; medial points P; vertices already fixed are constants). The normal
+/// equations (L^T L + D) V' = D b are solved in their equivalent quasi-definite augmented form
+/// [[-I, L], [L^T, D]] with Eigen::SimplicialLDLT: same solution, 1-ring instead of 2-ring
+/// sparsity, so less fill. Only original vertices with a medial point are attracted (vertices
+/// created by splits are not, as in CGAL). Then it remeshes: edges shorter than `min_edge_length`
 /// collapse to their midpoint, edges opposite two angles above `max_triangle_angle` split at the
 /// projection of the opposite vertex, and vertices whose geodesic disk of radius
 /// `min_edge_length` is no longer a disk (Euler characteristic != 1) become fixed. It stops when
@@ -42,7 +46,9 @@ struct McfParams {
 ///
 /// Medial points come from the shrinking-ball method (Ma, Bae, Kobbelt 2012) on the vertices
 /// and face centroids of the input with area-weighted normals, using a kd-tree (nanoflann):
-/// O(n log n), no Delaunay needed, robust on the irregular sampling of Princeton meshes.
+/// O(n log n), no 3-D Delaunay needed, with Ma et al.'s separation-angle denoising so that
+/// noisy normals on irregular Princeton meshes do not shrink balls to the surface. A vertex
+/// whose ball does not converge gets no medial attraction.
 /// Deterministic: every loop runs in index order, parallel parts write per-element results.
 ///
 /// \param mesh a closed, oriented, 2-manifold triangle mesh (`validate_mesh` output),
