@@ -8,6 +8,7 @@ set(COSK_CORE_SOURCES
   src/mesh/validate_mesh.cpp
   src/mesh/mesh_info.cpp
   src/mesh/detail/surface.cpp
+  src/mesh/points_inside_mesh.cpp
 
   # io/
   src/io/skeleton_io.cpp
@@ -25,6 +26,7 @@ set(COSK_CORE_SOURCES
   src/skeleton/skeleton_topology.cpp
   src/skeleton/resample_skeleton.cpp
   src/skeleton/feature_transform.cpp
+  src/skeleton/extract_skeleton_contraction.cpp
 
   # descriptors/
 
