@@ -18,3 +18,6 @@ if(CGAL_FOUND)
   target_link_libraries(bench_skeleton PRIVATE CGAL::CGAL)
   target_compile_definitions(bench_skeleton PRIVATE COSK_HAVE_CGAL CGAL_EIGEN3_ENABLED)
 endif()
+# io: our readers vs OpenMesh's on the same files; validation and mesh_info scaling.
+cosk_add_bench(bench_io io_bench.cpp)
+target_link_libraries(bench_io PRIVATE OpenMeshCore)
