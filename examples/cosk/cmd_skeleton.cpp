@@ -1,6 +1,6 @@
-// cosk skeleton MESH [--method mcf] [--threads N] --out S.ply [--json S.json]
+// cosk skeleton MESH [--method mcf|contraction] [--threads N] --out S.ply [--json S.json]
 //
-//   read_mesh -> validate_mesh -> skeletonizer (mcf) -> resample_skeleton (~100 edges)
+//   read_mesh -> validate_mesh -> skeletonizer (mcf | contraction) -> resample_skeleton (~100 edges)
 //             -> feature_transform -> write_skeleton_ply (+ <stem>.corr) [+ write_skeleton_json]
 //
 // The correspondence (vertex_to_node, face_to_edge) refers to the validated mesh (coincident
@@ -62,7 +62,7 @@ void register_skeleton(CLI::App& app, Action& selected) {
   auto args = std::make_shared<SkeletonArgs>();
   sub->add_option("MESH", args->mesh, "mesh file (.off, .obj, .ply, .stl)")->required();
   sub->add_option("--method", args->method, "skeletonisation method")
-      ->check(CLI::IsMember({"mcf"}))
+      ->check(CLI::IsMember({"mcf", "contraction"}))
       ->capture_default_str();
   sub->add_option("--out", args->out, "skeleton PLY (correspondence goes to <stem>.corr)")->required();
   sub->add_option("--json", args->json, "also write nodes, edges, vertex_to_node, face_to_edge as JSON");

@@ -4,7 +4,14 @@
 #include <cosk/mesh/measures.h>
 #include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/skeletonizer.h>
+#include <cosk/io/read_mesh.h>
+#include <cosk/mesh/topology.h>
+#include <cosk/mesh/validate_mesh.h>
+#include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/synth/shapes.h>
+
+#include "support/test_data.h"
 
 #include <gtest/gtest.h>
 #include <oneapi/tbb/global_control.h>
@@ -145,12 +152,40 @@ TEST(ExtractSkeletonMcf, RejectsBadInput) {
   Mesh nan = make_icosphere(1);
   nan.V(0, 0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(extract_skeleton_mcf(nan), InvalidInput);
-  EXPECT_THROW(extract_skeleton_mcf(make_icosphere(1), {.omega_h = 0}), InvalidInput);
+  EXPECT_THROW(extract_skeleton_mcf(make_icosphere(1), {.omega_h = 0, .name = "ico"}), InvalidInput);
   try {
     extract_skeleton_mcf(open, {.name = "401.off"});
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("401.off"), std::string::npos);
+  }
+}
+
+TEST(ExtractSkeletonMcf, EveryFaceMappedAfterFeatureTransform) {
+  const Mesh mesh = make_tripod(1.0, 0.22, 0.07);
+  const Skeleton s = feature_transform(mesh, resample_skeleton(extract_skeleton_mcf(mesh)));
+  ASSERT_EQ(s.face_to_edge.size(), mesh.F.rows());
+  EXPECT_GE(s.face_to_edge.minCoeff(), 0);
+  EXPECT_LT(s.face_to_edge.maxCoeff(), s.edges.rows());
+  EXPECT_EQ(stats(s).leaves, 3);
+}
+
+TEST(ExtractSkeletonMcf, PrincetonMeshesGiveConnectedSkeletonWithGenusCycles) {
+  const auto paths = test::psb_meshes("FourLeg", {384});
+  COSK_SKIP_WITHOUT(paths, "Princeton FourLeg");
+  const auto more = test::psb_meshes("Octopus", {121});
+  COSK_SKIP_WITHOUT(more, "Princeton Octopus");
+  for (const auto& path : {paths->front(), more->front()}) {
+    const Mesh mesh = validate_mesh(read_mesh(path), path.filename().string());
+    const Skeleton s = extract_skeleton_mcf(mesh, {.name = path.filename().string()});
+    expect_valid(mesh, s);
+    const GraphStats g = stats(s);
+    EXPECT_EQ(g.cycles(), (2 - euler_characteristic(mesh)) / 2) << path;
+    EXPECT_GE(g.leaves, 5) << path;  // four legs and a head at least; eight arms
+    // nodes stay within the mesh's bounding box
+    const Eigen::AlignedBox3d box = bounding_box(mesh);
+    for (Eigen::Index i = 0; i < s.nodes.rows(); ++i)
+      EXPECT_TRUE(box.contains(Vec3(s.nodes.row(i).transpose()))) << path;
   }
 }
 
@@ -161,7 +196,16 @@ TEST(Skeletonizer, McfMatchesDirectCall) {
   EXPECT_EQ(a.nodes, b.nodes);
   EXPECT_EQ(a.edges, b.edges);
   EXPECT_EQ(parse_skeleton_method("mcf"), SkeletonMethod::mcf);
+  EXPECT_EQ(parse_skeleton_method("contraction"), SkeletonMethod::contraction);
   EXPECT_THROW(parse_skeleton_method("voodoo"), InvalidInput);
+}
+
+TEST(Skeletonizer, ContractionGivesPathOnCapsule) {
+  const Mesh mesh = make_capsule(1.0, 0.3, 0.08);
+  const Skeleton s = make_skeletonizer(SkeletonMethod::contraction, "capsule")(mesh);
+  expect_valid(mesh, s);
+  EXPECT_EQ(stats(s).leaves, 2);
+  EXPECT_EQ(stats(s).cycles(), 0);
 }
 
 }  // namespace

@@ -18,10 +18,11 @@ using Skeletonizer = std::function<Skeleton(const Mesh&)>;
 
 /// The built-in skeletonisation methods.
 enum class SkeletonMethod {
-  mcf,  ///< mean curvature flow (`extract_skeleton_mcf`)
+  mcf,          ///< mean curvature flow (`extract_skeleton_mcf`)
+  contraction,  ///< Laplacian mesh contraction (`extract_skeleton_contraction`)
 };
 
-/// Parses "mcf" into a SkeletonMethod. \throws InvalidInput for an unknown name.
+/// Parses "mcf" or "contraction" into a SkeletonMethod. \throws InvalidInput for an unknown name.
 SkeletonMethod parse_skeleton_method(const std::string& name);
 
 /// Returns the built-in skeletoniser for `method` with its default parameters; `shape_name`
