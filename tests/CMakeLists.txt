@@ -49,6 +49,19 @@ endif()
 cosk_add_test(test_skeleton_mcf
   skeleton/extract_skeleton_mcf_test.cpp
 )
+if(TARGET cosk_cli)
+  add_test(NAME CliSkeleton.WritesPlyCorrJson
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                   -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/good/cube_quads.obj
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_skeleton_good -DEXPECT=0
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/skeleton/cli_skeleton_check.cmake)
+  add_test(NAME CliSkeleton.OpenMeshExitsThree
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                   -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/bad/open_box.off
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_skeleton_bad -DEXPECT=3
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/skeleton/cli_skeleton_check.cmake)
+  set_tests_properties(CliSkeleton.WritesPlyCorrJson CliSkeleton.OpenMeshExitsThree PROPERTIES TIMEOUT 120)
+endif()
 cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
   skeleton/resample_skeleton_test.cpp

@@ -1,0 +1,27 @@
+# cosk skeleton on one mesh: exit code EXPECT; on success the PLY, .corr and JSON are written
+# and the PLY has the contract's header.
+#   cmake -DCOSK=<cosk> -DMESH=<file> -DOUT=<dir> -DEXPECT=<code> -P cli_skeleton_check.cmake
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${COSK} skeleton ${MESH} --threads 1 --out ${OUT}/s.ply --json ${OUT}/s.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL EXPECT)
+  message(FATAL_ERROR "cosk skeleton ${MESH}: exit ${rc}, expected ${EXPECT}\n${out}\n${err}")
+endif()
+if(EXPECT EQUAL 0)
+  foreach(f s.ply s.corr s.json)
+    if(NOT EXISTS ${OUT}/${f})
+      message(FATAL_ERROR "cosk skeleton ${MESH}: ${f} not written")
+    endif()
+  endforeach()
+  file(READ ${OUT}/s.ply ply)
+  if(NOT ply MATCHES "element vertex [0-9]+\nproperty double x\nproperty double y\nproperty double z\nelement edge [0-9]+\nproperty int vertex1\nproperty int vertex2\nend_header")
+    message(FATAL_ERROR "cosk skeleton ${MESH}: unexpected PLY header")
+  endif()
+else()
+  string(REGEX MATCHALL "\n" lines "${err}")
+  list(LENGTH lines n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "cosk skeleton ${MESH}: expected one stderr line, got:\n${err}")
+  endif()
+endif()
