@@ -30,6 +30,7 @@
 #endif
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -199,22 +200,30 @@ SkeletonTopology topology_of(const Graph& g) {
 
 int genus(const Mesh& m) { return (2 - euler_characteristic(m)) / 2; }
 
+/// Process CPU seconds spent in `f` (both sides run on one thread here, so this is their
+/// single-threaded cost, unaffected by other load on the machine), and wall seconds.
+struct Seconds {
+  double cpu = 0, wall = 0;
+};
 template <class F>
-double seconds(F&& f) {
+Seconds seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::clock_t c1 = std::clock();
+  return {static_cast<double>(c1 - c0) / CLOCKS_PER_SEC,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
 }
 
 void print_table() {
   std::printf("\n%-14s %7s | %8s %8s %6s | %5s %5s %4s %5s %7s | %5s %5s %7s | %7s\n", "mesh", "faces",
-              "cosk s", "cgal s", "ratio", "leaf", "cgalL", "cyc", "genus", "edges*", "in%", "cgal%",
+              "cosk cpu", "cgal cpu", "ratio", "leaf", "cgalL", "cyc", "genus", "edges*", "in%", "cgal%",
               "conn", "dist%");
-  double sum_ratio_log = 0, sum_in = 0, worst_in = 1, sum_leaf_diff = 0, sum_dist = 0;
+  double worst_ratio = 0, sum_ratio_log = 0, sum_in = 0, worst_in = 1, sum_leaf_diff = 0, sum_dist = 0;
   int n = 0, n_cgal = 0, ok_topology = 0;
   for (const Shape& s : all_shapes()) {
     Skeleton ours;
-    double t_ours = 0;
+    Seconds t_ours;
     {
       oneapi::tbb::global_control one(oneapi::tbb::global_control::max_allowed_parallelism, 1);
       t_ours = seconds([&] { ours = extract_skeleton_mcf(s.mesh, {.name = s.name}); });
@@ -229,7 +238,8 @@ void print_table() {
     sum_in += in;
     worst_in = std::min(worst_in, in);
     ++n;
-    double t_cgal = 0, in_cgal = 0, dist = 0;
+    Seconds t_cgal;
+    double in_cgal = 0, dist = 0;
     int leaves_cgal = -1;
 #ifdef COSK_HAVE_CGAL
     const SurfaceMesh sm = to_cgal(s.mesh);
@@ -238,14 +248,15 @@ void print_table() {
     leaves_cgal = topology_of(cg).leaves;
     in_cgal = fraction_inside(s.mesh, cg.nodes);
     dist = symmetric_distance(g, cg) / diag;
-    sum_ratio_log += std::log(t_ours / t_cgal);
+    sum_ratio_log += std::log(t_ours.cpu / t_cgal.cpu);
+    worst_ratio = std::max(worst_ratio, t_ours.cpu / t_cgal.cpu);
     sum_leaf_diff += std::abs(t.leaves - leaves_cgal);
     sum_dist += dist;
     ++n_cgal;
 #endif
     std::printf("%-14s %7ld | %8.3f %8.3f %6.2f | %5d %5d %4d %5d %7ld | %5.1f %5.1f %7s | %7.2f\n",
-                s.name.c_str(), static_cast<long>(s.mesh.F.rows()), t_ours, t_cgal,
-                t_cgal > 0 ? t_ours / t_cgal : 0.0, t.leaves, leaves_cgal, t.cycles, gen,
+                s.name.c_str(), static_cast<long>(s.mesh.F.rows()), t_ours.cpu, t_cgal.cpu,
+                t_cgal.cpu > 0 ? t_ours.cpu / t_cgal.cpu : 0.0, t.leaves, leaves_cgal, t.cycles, gen,
                 static_cast<long>(res.edges.rows()), 100 * in, 100 * in_cgal,
                 t.connected() ? "yes" : "NO", 100 * dist);
     std::fflush(stdout);
@@ -253,9 +264,9 @@ void print_table() {
   std::printf("\n%d meshes: connected with cycles == genus on %d; nodes inside: mean %.1f%%, worst %.1f%%\n",
               n, ok_topology, n ? 100 * sum_in / n : 0.0, 100 * worst_in);
   if (n_cgal)
-    std::printf("vs CGAL: time ratio (cosk 1 thread / CGAL) geometric mean %.2f; mean |leaves - CGAL| %.2f; "
-                "mean symmetric distance %.2f%% of the bbox diagonal\n",
-                std::exp(sum_ratio_log / n_cgal), sum_leaf_diff / n_cgal, 100 * sum_dist / n_cgal);
+    std::printf("vs CGAL: CPU time ratio (cosk 1 thread / CGAL) geometric mean %.2f, worst %.2f; mean "
+                "|leaves - CGAL| %.2f; mean symmetric distance %.2f%% of the bbox diagonal\n",
+                std::exp(sum_ratio_log / n_cgal), worst_ratio, sum_leaf_diff / n_cgal, 100 * sum_dist / n_cgal);
   std::printf("(edges* = after resample_skeleton to 100; distances and inside%% on the raw skeletons)\n\n");
 }
 
