@@ -63,12 +63,8 @@ MatX3d shrinking_ball_poles(const Mesh& mesh, double separation_angle, std::vect
   MatX3d vn = MatX3d::Zero(nv, 3);
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c) vn.row(mesh.F(f, c)) += fa(f) * fn.row(f);
-  // samples: vertices and face centroids, with their normals
-  MatX3d S(nv + nf, 3), SN(nv + nf, 3);
-  S.topRows(nv) = mesh.V;
-  S.bottomRows(nf) = face_centroids(mesh);
-  SN.topRows(nv) = vn;
-  SN.bottomRows(nf) = fn;
+  // samples: the vertices with their area-weighted normals
+  MatX3d S = mesh.V, SN = vn;
   for (Eigen::Index i = 0; i < S.rows(); ++i) {
     const double l = SN.row(i).norm();
     if (l > 0) SN.row(i) /= l;

@@ -45,7 +45,7 @@ struct McfParams {
 /// vertices merged into it.
 ///
 /// Medial points come from the shrinking-ball method (Ma, Bae, Kobbelt 2012) on the vertices
-/// and face centroids of the input with area-weighted normals, using a kd-tree (nanoflann):
+/// of the input with area-weighted normals, using a kd-tree (nanoflann):
 /// O(n log n), no 3-D Delaunay needed, with Ma et al.'s separation-angle denoising so that
 /// noisy normals on irregular Princeton meshes do not shrink balls to the surface. A vertex
 /// whose ball does not converge gets no medial attraction.
