@@ -9,15 +9,20 @@ set(COSK_CORE_SOURCES
   src/mesh/mesh_info.cpp
   src/mesh/detail/surface.cpp
   src/mesh/points_inside_mesh.cpp
+  src/mesh/input_face_map.cpp
 
   # io/
+  src/io/write_mesh.cpp
+  src/io/segmentation_io.cpp
   src/io/skeleton_io.cpp
+  src/io/labels_io.cpp
   src/io/read_mesh.cpp
   src/io/detail/mesh_reader.cpp
   src/io/detail/read_off.cpp
   src/io/detail/read_obj.cpp
   src/io/detail/read_ply.cpp
   src/io/detail/read_stl.cpp
+  src/io/write_run_outputs.cpp
 
   # skeleton/
   src/skeleton/extract_skeleton_mcf.cpp
@@ -27,24 +32,56 @@ set(COSK_CORE_SOURCES
   src/skeleton/resample_skeleton.cpp
   src/skeleton/feature_transform.cpp
   src/skeleton/extract_skeleton_contraction.cpp
+  src/skeleton/skeleton_stats.cpp
 
-  # descriptors/
+  # descriptors/ (geodesics: heat method, AGD, GB, shape context)
+  src/descriptors/heat_geodesics.cpp
+  src/descriptors/detail/geodesic_sampling.cpp
+  src/descriptors/compute_agd.cpp
+  src/descriptors/compute_geodesic_to_base.cpp
+  src/descriptors/compute_shape_context.cpp
+  src/descriptors/compute_geodesic_descriptors.cpp
+  # descriptors/ (SDF, conformal factor, normalisation, histograms, EMD)
+  src/descriptors/compute_sdf.cpp
+  src/descriptors/compute_conformal_factor.cpp
+  src/descriptors/normalize_descriptor.cpp
+  src/descriptors/edge_histograms.cpp
+  src/descriptors/emd.cpp
+  src/descriptors/compute_face_descriptors.cpp
 
   # family/
+  src/family/compute_affinities.cpp
+  src/family/aasc.cpp
+  src/family/kmeans.cpp
+  src/family/cluster_family.cpp
 
   # prune/
+  src/prune/prune_semantic.cpp
+  src/prune/prune_skeleton.cpp
 
   # segment/
+  src/segment/alpha_expansion.cpp
+  src/segment/match_labels.cpp
+  src/segment/evaluate_segmentation.cpp
+  src/segment/benchmark_metrics.cpp
+  src/segment/cosegment.cpp
 
   # blend/
+  src/blend/blend_shapes.cpp
 
   # synth/
   src/synth/polygonize.cpp
   src/synth/shapes.cpp
+  src/synth/synth_family.cpp
+  src/synth/detail/part_model.cpp
 
   # report/
+  src/report/palette.cpp
 
   # pipeline/
+  src/pipeline/pipeline_steps.cpp
+  src/pipeline/run_family_sequential.cpp
+  src/pipeline/shape_failure.cpp
 )
 
 add_library(cosk_core ${COSK_CORE_SOURCES})

@@ -13,6 +13,7 @@ target_compile_definitions(cosk_test_support PRIVATE
 function(cosk_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE cosk_test_support cosk::cosk GTest::gtest_main cosk_warnings)
+  target_compile_definitions(${name} PRIVATE COSK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 
@@ -25,8 +26,9 @@ cosk_add_test(test_mesh
 )
 
 # io
-cosk_add_test(test_skeleton_io
-  io/skeleton_io_test.cpp
+cosk_add_test(test_io_write
+  io/write_mesh_test.cpp
+  io/segmentation_io_test.cpp
 )
 cosk_add_test(test_io
   io/read_mesh_test.cpp
@@ -44,6 +46,9 @@ if(TARGET cosk_cli)
                    -DEXPECT=3 -P ${CMAKE_CURRENT_SOURCE_DIR}/io/cli_info_check.cmake)
   set_tests_properties(CliInfo.GoodFilesExitZero CliInfo.BadFilesExitThree PROPERTIES TIMEOUT 120)
 endif()
+cosk_add_test(test_skeleton_io
+  io/skeleton_io_test.cpp
+)
 
 # skeleton
 cosk_add_test(test_skeleton_mcf
@@ -71,22 +76,92 @@ cosk_add_test(test_skeleton
 )
 
 # descriptors
+cosk_add_test(test_geodesics
+  descriptors/heat_geodesics_test.cpp
+  descriptors/compute_agd_test.cpp
+  descriptors/compute_geodesic_to_base_test.cpp
+  descriptors/compute_shape_context_test.cpp
+)
+
+cosk_add_test(test_descriptors
+  descriptors/compute_sdf_test.cpp
+  descriptors/compute_conformal_factor_test.cpp
+  descriptors/normalize_descriptor_test.cpp
+  descriptors/edge_histograms_test.cpp
+  descriptors/emd_test.cpp
+  descriptors/compute_face_descriptors_test.cpp
+  descriptors/cmd_descriptors_test.cpp
+)
+if(TARGET cosk_cli)
+  add_dependencies(test_descriptors cosk_cli)
+  target_compile_definitions(test_descriptors PRIVATE COSK_CLI_PATH="$<TARGET_FILE:cosk_cli>")
+endif()
 
 # family
+cosk_add_test(test_family
+  family/compute_affinities_test.cpp
+  family/aasc_test.cpp
+  family/kmeans_test.cpp
+  family/cluster_family_test.cpp
+)
 
 # prune
+cosk_add_test(test_prune
+  prune/prune_semantic_test.cpp
+  prune/prune_skeleton_test.cpp
+)
 
 # segment
+cosk_add_test(test_segment
+  segment/alpha_expansion_test.cpp
+  segment/evaluate_segmentation_test.cpp
+  segment/benchmark_metrics_test.cpp
+  segment/cosegment_test.cpp
+  io/labels_io_test.cpp
+)
+add_test(NAME SegmentCli.EvalScoresAConsistentRenamingAsOne
+         COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/eval_cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/segment/eval_cli_test.cmake)
+set_tests_properties(SegmentCli.EvalScoresAConsistentRenamingAsOne PROPERTIES TIMEOUT 300)
 
 # blend
+cosk_add_test(test_blend
+  blend/blend_shapes_test.cpp
+)
 
 # synth
 cosk_add_test(test_synth
   synth/polygonize_test.cpp
+  synth/synth_family_test.cpp
 )
+if(TARGET cosk_cli)
+  add_test(NAME Synth.CommandLine
+    COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-synth
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/synth/cli_synth_test.cmake)
+endif()
 
 # graph
+cosk_add_test(test_graph
+  graph/run_family_pipeline_test.cpp
+)
 
 # pipeline
+cosk_add_test(test_pipeline
+  pipeline/run_family_test.cpp
+)
 
 # install: a consumer project configured against an install prefix
+# Needs every installed target built (run it after a full build, as ctest normally is).
+add_test(NAME Install.FindPackageConsumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_TYPE=$<CONFIG>
+    -DSANITIZE=${COSK_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(Install.FindPackageConsumer PROPERTIES TIMEOUT 900)

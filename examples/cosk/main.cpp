@@ -26,8 +26,12 @@ int with_threads(int threads, const std::function<int()>& body) {
 
 // Each subcommand lives in its own file and registers itself here.
 namespace cosk::cli {
+void register_run(CLI::App&, Action&);
+void register_synth(CLI::App& app, Action& selected);
 void register_info(CLI::App& app, Action& selected);
 void register_skeleton(CLI::App& app, Action& selected);
+void register_descriptors(CLI::App& app, Action& selected);
+void register_eval(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -37,8 +41,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "cosk 0.1.0");
   Action selected;
   for (Registrar add : std::initializer_list<Registrar>{
+           register_run,
+           register_synth,
            register_info,
            register_skeleton,
+           register_descriptors,
+           register_eval,
        })
     add(app, selected);
 

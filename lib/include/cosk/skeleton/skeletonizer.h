@@ -18,8 +18,8 @@ using Skeletonizer = std::function<Skeleton(const Mesh&)>;
 
 /// The built-in skeletonisation methods.
 enum class SkeletonMethod {
-  mcf,          ///< mean curvature flow (`extract_skeleton_mcf`)
-  contraction,  ///< Laplacian mesh contraction (`extract_skeleton_contraction`)
+  mcf,          ///< mean curvature flow (`extract_skeleton_mcf`, Tagliasacchi et al. 2012)
+  contraction,  ///< mesh contraction (`extract_skeleton_contraction`, Au et al. 2008)
 };
 
 /// Parses "mcf" or "contraction" into a SkeletonMethod. \throws InvalidInput for an unknown name.
