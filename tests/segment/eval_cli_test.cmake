@@ -36,7 +36,7 @@ if(NOT out MATCHES "family \\(mean\\) +1\\.000 +1\\.000")
 endif()
 file(READ "${DIR}/eval.json" json)
 string(JSON acc GET "${json}" family accuracy)
-if(NOT acc EQUAL 1)
+if(acc LESS 0.999999)  # accumulated area weights: equal to 1 up to rounding
   message(FATAL_ERROR "JSON family accuracy ${acc} != 1")
 endif()
 # A prediction without truth: still scores the others, exits 3.
