@@ -27,6 +27,7 @@ int with_threads(int threads, const std::function<int()>& body) {
 // Each subcommand lives in its own file and registers itself here.
 namespace cosk::cli {
 void register_run(CLI::App&, Action&);
+void register_blend(CLI::App&, Action&);
 void register_synth(CLI::App& app, Action& selected);
 void register_info(CLI::App& app, Action& selected);
 void register_skeleton(CLI::App& app, Action& selected);
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   Action selected;
   for (Registrar add : std::initializer_list<Registrar>{
            register_run,
+           register_blend,
            register_synth,
            register_info,
            register_skeleton,
