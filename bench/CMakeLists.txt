@@ -40,3 +40,6 @@ add_executable(skeleton_quality skeleton_quality.cpp)
 target_link_libraries(skeleton_quality PRIVATE cosk::cosk cosk_warnings)
 set_target_properties(skeleton_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 cosk_add_bench(bench_segment segment_bench.cpp)
+
+# The whole pipeline: sequential reference vs flow graph, 1..N threads, 4..64 shapes.
+cosk_add_bench(bench_pipeline pipeline_bench.cpp)
