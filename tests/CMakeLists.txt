@@ -149,6 +149,12 @@ cosk_add_test(test_graph
 )
 
 # pipeline
+if(TARGET cosk_cli)
+  add_test(NAME CliRun.RunsTheFamilyAndBlends
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli> -DDIR=${PROJECT_BINARY_DIR}/scratch/cli_run
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_check.cmake)
+  set_tests_properties(CliRun.RunsTheFamilyAndBlends PROPERTIES TIMEOUT 900)
+endif()
 cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )

@@ -5,6 +5,7 @@
 
 #include "command.h"
 
+#include <cosk/core/errors.h>
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/graph/trace.h>
 #include <cosk/io/write_run_outputs.h>
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 namespace cosk::cli {
@@ -35,6 +37,7 @@ struct RunOptions {
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
+  std::string dot;
 };
 
 // Draws "cosk run: analysed 7/20, finished 3/20, failed 1" on one terminal line.
@@ -79,6 +82,11 @@ int run(const RunOptions& options) {
   nlohmann::json extra = {{"engine", options.engine}};
   write_family_json(out, result, params, extra);
   if (!options.trace.empty()) tracer.write(options.trace);
+  if (!options.dot.empty()) {
+    std::ofstream dot(options.dot);
+    dot << pipeline_dot();
+    if (!dot) throw IoError(options.dot + ": cannot write");
+  }
   if (result.clustering.parts_suggested)
     std::cerr << "cosk run: --parts not given; using C = " << result.clustering.parts
               << " suggested by the eigengap\n";
@@ -108,6 +116,7 @@ void register_run(CLI::App& app, Action& selected) {
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--dot", options->dot, "write the flow graph as Graphviz DOT");
   sub->add_option("--engine", options->engine, "flow graph, or the sequential reference")
       ->check(CLI::IsMember({"graph", "sequential"}));
   add_threads_option(*sub, options->threads);

@@ -58,7 +58,7 @@ std::vector<fs::path> collect_mesh_files(const std::vector<fs::path>& inputs) {
     } else if (fs::exists(input, ec)) {
       files.push_back(input);
     } else {
-      throw IoError(input.string() + ": no such file or folder");
+      throw InvalidInput(input.string() + ": no such file or folder");
     }
   }
   files = order_by_shape_name(std::move(files));

@@ -15,7 +15,7 @@ namespace cosk {
 /// Mesh files named by `inputs` (files, or folders scanned for .off .obj .ply .stl, not
 /// recursively), sorted by file stem then path. Explicit files are kept whatever their extension
 /// (so they fail with a clear error later).
-/// \throws IoError for an input that does not exist.
+/// \throws InvalidInput for an input that does not exist; IoError for a folder that cannot be listed.
 std::vector<std::filesystem::path> collect_mesh_files(const std::vector<std::filesystem::path>& inputs);
 
 /// `files` sorted the way both engines number shapes (ShapeId): by file stem, then path.
