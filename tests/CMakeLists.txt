@@ -155,6 +155,14 @@ if(TARGET cosk_cli)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_check.cmake)
   set_tests_properties(CliRun.RunsTheFamilyAndBlends PROPERTIES TIMEOUT 900)
 endif()
+# MPI: 2 and 3 ranks (oversubscribed on this 2-core machine) give the single-process files.
+find_program(COSK_MPIEXEC NAMES mpirun mpiexec)
+if(TARGET cosk_cli AND COSK_HAVE_MPI AND COSK_MPIEXEC)
+  add_test(NAME Mpi.RanksGiveTheSingleProcessFiles
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli> -DMPIEXEC=${COSK_MPIEXEC}
+                   -DDIR=${PROJECT_BINARY_DIR}/scratch/mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_check.cmake)
+  set_tests_properties(Mpi.RanksGiveTheSingleProcessFiles PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()
 cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )

@@ -6,6 +6,7 @@
 #include "command.h"
 
 #include <cosk/core/errors.h>
+#include <cosk/graph/run_family_mpi.h>
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/graph/trace.h>
 #include <cosk/io/write_run_outputs.h>
@@ -38,7 +39,36 @@ struct RunOptions {
   int max_in_flight = 0;
   std::string engine = "graph";
   std::string dot;
+  bool mpi = false;
 };
+
+// `cosk run --mpi` under mpirun: every rank runs its share of the shapes; rank 0 writes
+// family.json for the whole family.
+int run_mpi(const RunOptions& options, const PipelineParams& params,
+            const std::vector<std::filesystem::path>& files) {
+  MpiSession session;
+  const std::filesystem::path out = options.out;
+  Tracer tracer;
+  GraphOptions graph{.threads = options.threads,
+                     .max_in_flight = options.max_in_flight,
+                     .retain_meshes = false,
+                     .tracer = options.trace.empty() ? nullptr : &tracer};
+  graph.on_shape_done = [&out](const ShapeOutcome& shape) { write_shape_outputs(out, shape); };
+  const MpiFamilyResult result = run_family_mpi(files, params, graph);
+  for (const ShapeFailure& failure : result.local.failures) std::cerr << failure_line(failure) << '\n';
+  nlohmann::json local = family_json(result.local, params);
+  local["engine"] = "mpi";
+  const std::string merged = gather_family_json(local.dump());
+  if (session.rank() == 0) {
+    std::filesystem::create_directories(out);
+    std::ofstream(out / "family.json") << merged;
+    std::cout << "cosk run: " << result.ranks << " ranks, " << result.total_failures
+              << " failed, C = " << result.local.clustering.parts << ", results in " << options.out << "\n";
+  }
+  if (!options.trace.empty())
+    tracer.write(session.rank() == 0 ? options.trace : options.trace + ".rank" + std::to_string(session.rank()));
+  return result.total_failures == 0 ? ExitCode::ok : ExitCode::invalid_input;
+}
 
 // Draws "cosk run: analysed 7/20, finished 3/20, failed 1" on one terminal line.
 void draw_progress(const Progress& p) {
@@ -62,6 +92,7 @@ int run(const RunOptions& options) {
     std::cerr << "cosk run: no mesh files (.off .obj .ply .stl) in the inputs\n";
     return ExitCode::invalid_input;
   }
+  if (options.mpi) return run_mpi(options, params, files);
   const std::filesystem::path out = options.out;
   FamilyResult result;
   Tracer tracer;
@@ -116,6 +147,7 @@ void register_run(CLI::App& app, Action& selected) {
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--mpi", options->mpi, "spread the shapes over MPI ranks (run under mpirun)");
   sub->add_option("--dot", options->dot, "write the flow graph as Graphviz DOT");
   sub->add_option("--engine", options->engine, "flow graph, or the sequential reference")
       ->check(CLI::IsMember({"graph", "sequential"}));

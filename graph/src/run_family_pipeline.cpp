@@ -258,11 +258,15 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
 
     flow::function_node<Family, Family> cluster(g, flow::serial, [&](Family family) {
       if (family.shapes.empty() || stage.cancelled()) return family;
+      std::vector<std::string> names;
       std::vector<EdgeHistograms> all;
       all.reserve(family.shapes.size());
-      for (const Token& t : family.shapes) all.push_back(*t.shape.histograms);
+      for (const Token& t : family.shapes) {
+        names.push_back(t.shape.name);
+        all.push_back(*t.shape.histograms);
+      }
       const auto start = Clock::now();
-      result.clustering = steps.cluster(all);
+      result.clustering = steps.cluster(names, all);
       result.stage_seconds["cluster"] += std::chrono::duration<double>(Clock::now() - start).count();
       if (options.tracer) options.tracer->record("cluster", "", start);
       for (size_t id = 0; id < family.shapes.size(); ++id)

@@ -85,7 +85,7 @@ PipelineSteps toy_steps(std::atomic<int>* in_flight = nullptr, std::atomic<int>*
         h.H(s.face_to_edge(f), 2 * k + (d.values(f, k) > 0.5 ? 1 : 0)) += 1.0;
     return h;
   };
-  steps.cluster = [](const std::vector<EdgeHistograms>& shapes) {
+  steps.cluster = [](const std::vector<std::string>&, const std::vector<EdgeHistograms>& shapes) {
     FamilyClustering c;
     c.parts = 2;
     for (const auto& h : shapes) {

@@ -73,3 +73,4 @@
 #include <cosk/graph/graph_options.h>
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/graph/trace.h>
+#include <cosk/graph/run_family_mpi.h>

@@ -41,7 +41,7 @@ PipelineSteps default_pipeline_steps(const PipelineParams& params) {
   ClusterParams cluster = params.cluster;
   cluster.parts = params.parts;
   cluster.seed = params.seed;
-  steps.cluster = [cluster](const std::vector<EdgeHistograms>& shapes) {
+  steps.cluster = [cluster](const std::vector<std::string>&, const std::vector<EdgeHistograms>& shapes) {
     return cluster_family(shapes, cluster);
   };
   steps.prune_semantic = [p = params.semantic_prune](const Skeleton& skeleton,

@@ -123,11 +123,15 @@ FamilyResult run_family_sequential(const std::vector<fs::path>& meshes, const Pi
 
   // The family barrier.
   if (!result.shapes.empty()) {
+    std::vector<std::string> names;
     std::vector<EdgeHistograms> histograms;
     histograms.reserve(result.shapes.size());
-    for (const auto& shape : result.shapes) histograms.push_back(*shape.histograms);
+    for (const auto& shape : result.shapes) {
+      names.push_back(shape.name);
+      histograms.push_back(*shape.histograms);
+    }
     const auto start = Clock::now();
-    result.clustering = steps.cluster(histograms);
+    result.clustering = steps.cluster(names, histograms);
     result.stage_seconds["cluster"] += seconds_since(start);
   }
 

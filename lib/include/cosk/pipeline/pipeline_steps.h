@@ -32,8 +32,12 @@ struct PipelineSteps {
   std::array<std::function<Eigen::VectorXd(const Mesh&)>, descriptor_count> descriptors;
   /// Per-edge histograms of the descriptors through the feature transform.
   std::function<EdgeHistograms(const Mesh&, const Skeleton&, const FaceDescriptors&)> histograms;
-  /// The family barrier: all shapes' histograms (ShapeId order) -> clustering.
-  std::function<FamilyClustering(const std::vector<EdgeHistograms>&)> cluster;
+  /// The family barrier: the names and histograms of every shape that reached it, in ShapeId
+  /// (name) order -> clustering. (The names let a distributed engine place shapes of other
+  /// processes in the same order; cosk's own clustering ignores them.)
+  std::function<FamilyClustering(const std::vector<std::string>& names,
+                                 const std::vector<EdgeHistograms>& histograms)>
+      cluster;
   /// Label clean-up on one shape's skeleton.
   std::function<Eigen::VectorXi(const Skeleton&, const Eigen::VectorXi&)> prune_semantic;
   /// Joint-node pruning of one shape's skeleton.
