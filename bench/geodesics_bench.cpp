@@ -13,6 +13,8 @@
 #include <cosk/descriptors/compute_shape_context.h>
 #include <cosk/descriptors/heat_geodesics.h>
 
+#include <cosk/io/read_mesh.h>
+
 #include <benchmark/benchmark.h>
 
 #include <oneapi/tbb/global_control.h>
@@ -42,21 +44,13 @@ struct MeshId {
 // 13.7k, 25.3k, 30.5k and 51.0k faces.
 const std::vector<MeshId> kMeshes = {{"Ant", 84}, {"Teddy", 167}, {"Human", 16}, {"Armadillo", 284}};
 
+// Empty when the file is missing or malformed (the benchmark then skips the mesh).
 Mesh read_off(const fs::path& path) {
-  std::ifstream in(path);
-  std::string header;
-  long nv = 0, nf = 0, ne = 0;
-  in >> header >> nv >> nf >> ne;
-  Mesh mesh;
-  mesh.V.resize(nv, 3);
-  mesh.F.resize(nf, 3);
-  for (long v = 0; v < nv; ++v) in >> mesh.V(v, 0) >> mesh.V(v, 1) >> mesh.V(v, 2);
-  for (long f = 0; f < nf; ++f) {
-    int k = 0;
-    in >> k >> mesh.F(f, 0) >> mesh.F(f, 1) >> mesh.F(f, 2);
+  try {
+    return cosk::read_mesh(path);
+  } catch (const std::exception&) {
+    return {};
   }
-  if (!in || header != "OFF") return {};
-  return mesh;
 }
 
 // The mesh, or an empty one when the data is absent (the benchmark then skips).

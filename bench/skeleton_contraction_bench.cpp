@@ -5,7 +5,7 @@
 //   mesh --> extract_skeleton_contraction --> resample_skeleton --> feature_transform
 //   contracted mesh --> collapse_to_graph            (surgery alone, up to ~50k faces)
 #include "../tests/skeleton/fixtures.h"
-#include "../tests/support/read_off.h"
+#include <cosk/io/read_mesh.h>
 
 #include <cosk/skeleton/collapse_to_graph.h>
 #include <cosk/skeleton/extract_skeleton_contraction.h>
@@ -68,7 +68,7 @@ static void BM_ContractionPrinceton(benchmark::State& state, const std::string& 
     state.SkipWithError("Princeton data not found");
     return;
   }
-  run_contraction(state, test::read_off(*path));
+  run_contraction(state, cosk::read_mesh(*path));
 }
 BENCHMARK_CAPTURE(BM_ContractionPrinceton, FourLeg381, std::string("FourLeg"), 381)
     ->Unit(benchmark::kMillisecond);

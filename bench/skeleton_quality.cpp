@@ -4,7 +4,7 @@
 //        --> connected? cycles == genus? edge count, fraction of nodes inside (winding number)
 //
 // usage: skeleton_quality MESH.off...   (one line per mesh, then the mean and worst inside fraction)
-#include "../tests/support/read_off.h"
+#include <cosk/io/read_mesh.h>
 
 #include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     const std::filesystem::path path = argv[a];
     try {
-      const Mesh mesh = test::read_off(path);
+      const Mesh mesh = cosk::read_mesh(path);
       const int genus = (2 - euler_characteristic(mesh)) / 2;
       const auto start = std::chrono::steady_clock::now();
       const Skeleton raw = extract_skeleton_contraction(mesh, {.name = path.string()});

@@ -39,10 +39,11 @@ int main(int argc, char** argv) {
   // Add a stage after co-segmentation.
   std::mutex print;
   std::vector<cosk::ExtraStage> extra = {{"report", [&](const cosk::ShapeOutcome& shape) {
-    const cosk::SkeletonStats s = cosk::skeleton_stats(shape.coskeleton->skeleton);
+    const cosk::SkeletonTopology s = cosk::skeleton_topology(shape.coskeleton->skeleton);
     std::lock_guard lock(print);
     std::printf("%s: co-skeleton %d nodes, %d edges, %d leaves, %d branch nodes\n", shape.name.c_str(),
-                s.nodes, s.edges, s.leaves, s.branches);
+                static_cast<int>(shape.coskeleton->skeleton.nodes.rows()),
+                static_cast<int>(shape.coskeleton->skeleton.edges.rows()), s.leaves, s.branch_nodes);
   }}};
 
   const cosk::FamilyResult result = cosk::run_family_pipeline(files, params, steps, {.threads = 2}, extra);

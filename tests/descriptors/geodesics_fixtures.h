@@ -1,8 +1,10 @@
 #pragma once
-// Fixtures for the geodesic-descriptor tests: a minimal OFF/SEG reader for Princeton meshes
-// (the io/ stage is another branch's), a rigid motion + scaling, robust [0,1] normalisation.
+// Fixtures for the geodesic-descriptor tests: Princeton meshes and segmentations, a rigid
+// motion + scaling, robust [0,1] normalisation.
 
 #include <cosk/core/types.h>
+#include <cosk/io/read_mesh.h>
+#include <cosk/io/segmentation_io.h>
 
 #include <Eigen/Geometry>
 
@@ -16,30 +18,10 @@
 
 namespace cosk::test {
 
-inline Mesh read_off_for_test(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string header;
-  long nv = 0, nf = 0, ne = 0;
-  if (!(in >> header >> nv >> nf >> ne) || header != "OFF")
-    throw std::runtime_error(path.string() + ": not an OFF file");
-  Mesh mesh;
-  mesh.V.resize(nv, 3);
-  mesh.F.resize(nf, 3);
-  for (long v = 0; v < nv; ++v) in >> mesh.V(v, 0) >> mesh.V(v, 1) >> mesh.V(v, 2);
-  for (long f = 0; f < nf; ++f) {
-    int k = 0;
-    in >> k >> mesh.F(f, 0) >> mesh.F(f, 1) >> mesh.F(f, 2);
-    if (k != 3) throw std::runtime_error(path.string() + ": non-triangle face");
-  }
-  if (!in) throw std::runtime_error(path.string() + ": truncated");
-  return mesh;
-}
+inline Mesh read_off_for_test(const std::filesystem::path& path) { return read_mesh(path); }
 
 inline Eigen::VectorXi read_seg_for_test(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::vector<int> labels;
-  for (int l; in >> l;) labels.push_back(l);
-  return Eigen::Map<Eigen::VectorXi>(labels.data(), static_cast<Eigen::Index>(labels.size()));
+  return read_segmentation(path);
 }
 
 /// The mesh rotated about a skew axis, scaled by `scale`, translated.

@@ -4,7 +4,7 @@
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/io/write_mesh.h>
 #include <cosk/pipeline/run_family_sequential.h>
-#include <cosk/skeleton/skeleton_stats.h>
+#include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/synth/synth_family.h>
 
 #include "support/test_data.h"
@@ -61,10 +61,10 @@ TEST(RunFamily, EveryShapeGetsALabelledCoSkeletonAndSegmentation) {
   ASSERT_EQ(result.shapes.size(), 4u) << (result.failures.empty() ? "" : result.failures[0].message);
   EXPECT_EQ(result.clustering.parts, 5);
   for (const ShapeOutcome& shape : result.shapes) {
-    const SkeletonStats before = skeleton_stats(*shape.skeleton);
-    const SkeletonStats after = skeleton_stats(shape.coskeleton->skeleton);
+    const SkeletonTopology before = skeleton_topology(*shape.skeleton);
+    const SkeletonTopology after = skeleton_topology(shape.coskeleton->skeleton);
     EXPECT_EQ(before.leaves, after.leaves);
-    EXPECT_EQ(before.branches, after.branches);
+    EXPECT_EQ(before.branch_nodes, after.branch_nodes);
     EXPECT_EQ(before.cycles, after.cycles);
     EXPECT_LT(after.joints, before.joints);
     EXPECT_EQ(shape.segmentation->face_label.size(), shape.faces);

@@ -1,4 +1,4 @@
-#include "support/read_off.h"
+#include <cosk/io/read_mesh.h>
 #include "support/test_data.h"
 
 #include <cosk/core/errors.h>
@@ -167,7 +167,7 @@ TEST(ExtractSkeletonContraction, PrincetonMeshesGiveConnectedSkeletonsInside) {
   for (const auto& [category, id] : shapes) {
     const auto paths = test::psb_meshes(category, {id});
     COSK_SKIP_WITHOUT(paths, "Princeton " + category);
-    const Mesh m = test::read_off(paths->front());
+    const Mesh m = cosk::read_mesh(paths->front());
     const std::string name = category + "/" + std::to_string(id);
     const int genus = (2 - euler_characteristic(m)) / 2;
     const Skeleton s = feature_transform(

@@ -62,7 +62,6 @@
 #include <cosk/io/write_run_outputs.h>
 #include <cosk/mesh/input_face_map.h>
 #include <cosk/report/palette.h>
-#include <cosk/skeleton/skeleton_stats.h>
 
 #include <cosk/pipeline/family_result.h>
 #include <cosk/pipeline/pipeline_params.h>

@@ -5,7 +5,7 @@
 #include <cosk/io/skeleton_io.h>
 #include <cosk/io/write_mesh.h>
 #include <cosk/report/palette.h>
-#include <cosk/skeleton/skeleton_stats.h>
+#include <cosk/skeleton/skeleton_topology.h>
 
 #include <nlohmann/json.hpp>
 
@@ -18,9 +18,10 @@ namespace cosk {
 namespace {
 
 nlohmann::json stats_json(const Skeleton& skeleton) {
-  const SkeletonStats s = skeleton_stats(skeleton);
-  return {{"nodes", s.nodes}, {"edges", s.edges},   {"leaves", s.leaves},
-          {"joints", s.joints}, {"branches", s.branches}, {"cycles", s.cycles}};
+  const SkeletonTopology s = skeleton_topology(skeleton);
+  return {{"nodes", skeleton.nodes.rows()}, {"edges", skeleton.edges.rows()},
+          {"leaves", s.leaves},           {"joints", s.joints},
+          {"branches", s.branch_nodes},   {"cycles", s.cycles}};
 }
 
 void write_text(const fs::path& path, const std::string& text) {
