@@ -16,6 +16,7 @@ option(COSK_BUILD_TESTS "Build the GoogleTest suite" ${COSK_TOP_LEVEL})
 option(COSK_BUILD_EXAMPLES "Build the cosk program and numbered examples" ${COSK_TOP_LEVEL})
 option(COSK_BUILD_BENCH "Build the Google Benchmark programs" ${COSK_TOP_LEVEL})
 option(COSK_SANITIZE "Build with sanitizers: address (ASan+UBSan) or thread" "")
+option(COSK_FUZZ "Build the libFuzzer targets of the mesh readers (clang only; tests/fuzz)" OFF)
 
 include(GNUInstallDirs)
 
@@ -62,6 +63,9 @@ if(COSK_BUILD_TESTS)
 endif()
 if(COSK_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(COSK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # --- install + CMake package so downstream find_package(cosk) works -------------------------

@@ -1,0 +1,112 @@
+cmake_minimum_required(VERSION 3.22)
+# `cosk run` on a family of good synthetic quadrupeds mixed with every file of the bad-input corpus
+# (malformed files of each reader; open, non-manifold, several-component, degenerate, flat meshes):
+#  - exits 3, every good member's outputs exist;
+#  - stderr has exactly one line per bad file, naming it, and nothing else;
+#  - family.json lists every bad file under `failures`, and no good one;
+#  - the good members' outputs are byte-identical to a run on the good members alone (run there
+#    at another thread count, so this also checks thread-count independence).
+# Usage: cmake -DCOSK=<cosk> -DBAD_DIR=<tests/data/bad> -DWORK_DIR=<scratch> -P cli_run_bad_members.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+set(failures 0)
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}/bad")
+
+cosk_exec(synth synth --family quadruped --count 3 --seed 11 --out "${WORK_DIR}/good" --threads 2)
+if(NOT synth_rc EQUAL 0)
+  message(FATAL_ERROR "cosk synth failed (${synth_rc}): ${synth_err}")
+endif()
+set(good quadruped_00 quadruped_01 quadruped_02)
+
+# Copy the corpus under unique stems (huge_count.off, .ply and .stl would share the shape name
+# huge_count), so each file fails for its own reason rather than as a duplicate name.
+file(GLOB corpus LIST_DIRECTORIES false "${BAD_DIR}/*")
+set(bad_files "")
+set(bad_names "")
+foreach(src IN LISTS corpus)
+  get_filename_component(name "${src}" NAME)
+  get_filename_component(ext "${src}" LAST_EXT)
+  if(ext STREQUAL "")
+    set(dst "${name}")
+  else()
+    get_filename_component(stem "${src}" NAME_WLE)
+    string(SUBSTRING "${ext}" 1 -1 bare)
+    set(dst "${stem}_${bare}${ext}")
+  endif()
+  file(COPY_FILE "${src}" "${WORK_DIR}/bad/${dst}")
+  list(APPEND bad_files "${WORK_DIR}/bad/${dst}")
+  list(APPEND bad_names "${dst}")
+endforeach()
+list(LENGTH bad_files bad_count)
+if(bad_count LESS 20)
+  message(FATAL_ERROR "only ${bad_count} files in ${BAD_DIR}")
+endif()
+
+cosk_exec(alone run "${WORK_DIR}/good" --parts 5 --seed 2 --out "${WORK_DIR}/out_good" --threads 1)
+if(NOT alone_rc EQUAL 0)
+  cosk_fail("good members alone: exit ${alone_rc}, expected 0: ${alone_err}")
+endif()
+
+cosk_exec(mixed run "${WORK_DIR}/good" ${bad_files} --parts 5 --seed 2 --out "${WORK_DIR}/out_mixed"
+          --threads 2)
+if(NOT mixed_rc EQUAL 3)
+  cosk_fail("mixed family: exit ${mixed_rc}, expected 3")
+endif()
+foreach(shape IN LISTS good)
+  foreach(f skeleton.ply coskeleton.ply labels.seg segmented.ply)
+    if(NOT EXISTS "${WORK_DIR}/out_mixed/${shape}/${f}")
+      cosk_fail("mixed family: ${shape}/${f} missing")
+    endif()
+  endforeach()
+endforeach()
+
+# stderr: one line per bad file, each naming exactly its file.
+string(REGEX REPLACE "\n$" "" err "${mixed_err}")
+# Brackets and semicolons would confuse CMake's list splitting; they do not matter here.
+string(REGEX REPLACE "[][;]" "_" err "${err}")
+string(REPLACE "\n" ";" lines "${err}")
+list(LENGTH lines line_count)
+if(NOT line_count EQUAL bad_count)
+  cosk_fail("stderr has ${line_count} lines for ${bad_count} bad files:\n${mixed_err}")
+endif()
+file(READ "${WORK_DIR}/out_mixed/family.json" family)
+string(JSON failure_count LENGTH "${family}" failures)
+if(NOT failure_count EQUAL bad_count)
+  cosk_fail("family.json lists ${failure_count} failures for ${bad_count} bad files")
+endif()
+set(listed "")
+math(EXPR last "${failure_count} - 1")
+foreach(i RANGE 0 ${last})
+  string(JSON path GET "${family}" failures ${i} path)
+  get_filename_component(path "${path}" NAME)
+  list(APPEND listed "${path}")
+endforeach()
+foreach(name IN LISTS bad_names)
+  set(hits 0)
+  foreach(line IN LISTS lines)
+    string(FIND "${line}" "${name}" at)
+    if(at GREATER_EQUAL 0)
+      math(EXPR hits "${hits} + 1")
+    endif()
+  endforeach()
+  if(NOT hits EQUAL 1)
+    cosk_fail("${name} named on ${hits} stderr lines, expected 1")
+  endif()
+  if(NOT name IN_LIST listed)
+    cosk_fail("${name} not under failures in family.json")
+  endif()
+endforeach()
+foreach(shape IN LISTS good)
+  string(FIND "${mixed_err}" "${shape}" at)
+  if(at GREATER_EQUAL 0)
+    cosk_fail("good member ${shape} named on stderr")
+  endif()
+endforeach()
+
+cosk_compare_trees("${WORK_DIR}/out_good" "${WORK_DIR}/out_mixed" "good members with and without bad peers"
+                   ONLY "quadruped_0[0-9]/")
+
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} checks failed")
+endif()
+message(STATUS "ok   ${bad_count} bad files rejected one line each, 3 good members unchanged")
