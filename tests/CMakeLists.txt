@@ -14,7 +14,8 @@ function(cosk_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE cosk_test_support cosk::cosk GTest::gtest_main cosk_warnings)
   target_compile_definitions(${name} PRIVATE COSK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+  # Each test carries its executable's name as a label, so CI can pick suites: ctest -L test_io
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 LABELS ${name})
 endfunction()
 
 cosk_add_test(test_mesh
@@ -139,6 +140,28 @@ cosk_add_test(test_graph
 cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )
+
+# robustness: `cosk run` like a user, on bad family members, limits, and determinism
+if(TARGET cosk_cli)
+  add_test(NAME CliRun.BadMembersAreReportedAndLeaveTheGoodOnesUnchanged
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli> -DBAD_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/bad
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_run_bad
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/robust/cli_run_bad_members.cmake)
+  add_test(NAME CliRun.LimitsRejectWithOneLineAndExitThree
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_run_limits
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/robust/cli_run_limits.cmake)
+  add_test(NAME CliRun.SameSeedSameBytesAtAnyThreadCount
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_determinism
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/robust/cli_determinism.cmake)
+  set_tests_properties(CliRun.BadMembersAreReportedAndLeaveTheGoodOnesUnchanged
+                       CliRun.LimitsRejectWithOneLineAndExitThree
+                       CliRun.SameSeedSameBytesAtAnyThreadCount
+                       PROPERTIES TIMEOUT 900 LABELS cli_run)
+  set_tests_properties(CliRun.BadMembersAreReportedAndLeaveTheGoodOnesUnchanged PROPERTIES LABELS "cli_run;cli_run_bad")
+  set_tests_properties(CliInfo.GoodFilesExitZero CliInfo.BadFilesExitThree PROPERTIES LABELS cli_info)
+endif()
 
 # install: a consumer project configured against an install prefix
 # Needs every installed target built (run it after a full build, as ctest normally is).

@@ -31,7 +31,7 @@ function(cosk_compare_trees a b label)
   cmake_parse_arguments(arg "" "ONLY" "" ${ARGN})
   file(GLOB_RECURSE files_a RELATIVE "${a}" "${a}/*")
   file(GLOB_RECURSE files_b RELATIVE "${b}" "${b}/*")
-  if(arg_ONLY)
+  if(arg_ONLY)  # e.g. "/" for the files in subfolders only
     list(FILTER files_a INCLUDE REGEX "${arg_ONLY}")
     list(FILTER files_b INCLUDE REGEX "${arg_ONLY}")
   endif()
