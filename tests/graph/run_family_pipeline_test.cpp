@@ -264,3 +264,66 @@ TEST(RunFamilyPipeline, EmptyFamilyFinishesWithNothing) {
   EXPECT_TRUE(result.shapes.empty());
   EXPECT_TRUE(result.failures.empty());
 }
+
+namespace {
+
+// toy_steps where a shape named "*solver*" reads as a long capsule on which the skeletoniser
+// (before the barrier) or the segmenter (after it) throws SolverError, as a failing
+// factorisation would.
+PipelineSteps steps_with_solver_failure(bool after_barrier) {
+  PipelineSteps steps = toy_steps();
+  const auto read = steps.read;
+  steps.read = [read](const fs::path& path) {
+    if (path.stem().string().find("solver") != std::string::npos) return make_capsule(7.0, 0.3, 0.1);
+    return read(path);
+  };
+  const auto is_long = [](const Mesh& mesh) { return bounding_box(mesh).sizes().maxCoeff() > 5.0; };
+  if (after_barrier) {
+    const auto cosegment = steps.cosegment;
+    steps.cosegment = [cosegment, is_long](const Mesh& mesh, const CoSkeleton& co, int parts) {
+      if (is_long(mesh)) throw SolverError("cosegment: alpha-expansion did not converge");
+      return cosegment(mesh, co, parts);
+    };
+  } else {
+    const auto skeletonize = steps.skeletonize;
+    steps.skeletonize = [skeletonize, is_long](const Mesh& mesh) {
+      if (is_long(mesh)) throw SolverError("mcf: Laplacian factorisation failed");
+      return skeletonize(mesh);
+    };
+  }
+  return steps;
+}
+
+}  // namespace
+
+TEST(RunFamilyPipeline, ASolverFailureBeforeTheBarrierSkipsOnlyThatShape) {
+  const PipelineSteps steps = steps_with_solver_failure(false);
+  const FamilyResult good = run_family_pipeline(family(4), {}, steps, {.threads = 2});
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    const FamilyResult mixed =
+        run_family_pipeline(family(4, {"toy_solver.off"}), {}, steps, {.threads = threads});
+    ASSERT_EQ(mixed.failures.size(), 1u);
+    EXPECT_EQ(mixed.failures[0].name, "toy_solver");
+    EXPECT_EQ(mixed.failures[0].error, "SolverError");
+    EXPECT_EQ(mixed.failures[0].stage, "skeleton");
+    EXPECT_NE(mixed.failures[0].message.find("toy_solver"), std::string::npos) << mixed.failures[0].message;
+    FamilyResult without_failures = mixed;
+    without_failures.failures.clear();
+    expect_same_results(good, without_failures);
+  }
+  const FamilyResult sequential = run_family_sequential(family(4, {"toy_solver.off"}), {}, steps);
+  ASSERT_EQ(sequential.failures.size(), 1u);
+  EXPECT_EQ(sequential.failures[0].error, "SolverError");
+}
+
+TEST(RunFamilyPipeline, ASolverFailureAfterTheBarrierSkipsOnlyThatShape) {
+  const FamilyResult mixed = run_family_pipeline(family(4, {"toy_solver.off"}), {},
+                                                 steps_with_solver_failure(true), {.threads = 2});
+  EXPECT_EQ(mixed.shapes.size(), 4u);
+  ASSERT_EQ(mixed.failures.size(), 1u);
+  EXPECT_EQ(mixed.failures[0].name, "toy_solver");
+  EXPECT_EQ(mixed.failures[0].error, "SolverError");
+  EXPECT_EQ(mixed.failures[0].stage, "cosegment");
+  for (const ShapeOutcome& shape : mixed.shapes) EXPECT_TRUE(shape.segmentation != nullptr) << shape.name;
+}
