@@ -29,6 +29,7 @@ find_package(embree 3 REQUIRED CONFIG)
 find_package(nanoflann REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 
 # Warnings live in an interface target so consumers never inherit them.

@@ -9,6 +9,7 @@ add_executable(cosk_cli
   cosk/cmd_descriptors.cpp
   cosk/cmd_eval.cpp
   cosk/cmd_run.cpp
+  cosk/cmd_render.cpp
 )
 set_target_properties(cosk_cli PROPERTIES OUTPUT_NAME cosk RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(cosk_cli PRIVATE cosk::cosk CLI11::CLI11 nlohmann_json::nlohmann_json cosk_warnings)

@@ -23,6 +23,7 @@ set(COSK_CORE_SOURCES
   src/io/detail/read_ply.cpp
   src/io/detail/read_stl.cpp
   src/io/write_run_outputs.cpp
+  src/io/write_image.cpp
 
   # skeleton/
   src/skeleton/extract_skeleton_mcf.cpp
@@ -77,6 +78,10 @@ set(COSK_CORE_SOURCES
 
   # report/
   src/report/palette.cpp
+  src/report/render_mesh.cpp
+  src/report/embedding_2d.cpp
+  src/report/render_shape_images.cpp
+  src/report/write_report.cpp
 
   # pipeline/
   src/pipeline/pipeline_steps.cpp
@@ -96,4 +101,4 @@ target_compile_features(cosk_core PUBLIC cxx_std_20)
 target_link_libraries(cosk_core
   PUBLIC Eigen3::Eigen TBB::tbb
   PRIVATE $<BUILD_INTERFACE:cosk_warnings> range-v3::range-v3 Spectra::Spectra OpenMeshCore
-          embree nanoflann::nanoflann nlohmann_json::nlohmann_json PkgConfig::MAXFLOW)
+          embree nanoflann::nanoflann nlohmann_json::nlohmann_json PkgConfig::MAXFLOW PNG::PNG)

@@ -139,6 +139,28 @@ cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )
 
+# report
+cosk_add_test(test_report
+  report/render_mesh_test.cpp
+  report/write_image_test.cpp
+  report/embedding_2d_test.cpp
+  report/write_report_test.cpp
+  report/skeleton_graph_io_test.cpp
+)
+find_package(PNG REQUIRED)
+target_link_libraries(test_report PRIVATE PNG::PNG)
+if(TARGET cosk_cli)
+  # The report of a small synthetic family run, opened offline in headless Chromium.
+  add_test(NAME Report.ChromiumScreenshotIsNotBlank
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/chromium_report_test.sh $<TARGET_FILE:cosk_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/scratch/chromium_report)
+  set_tests_properties(Report.ChromiumScreenshotIsNotBlank PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME Report.RenderCommandLine
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/cli_render_test.sh $<TARGET_FILE:cosk_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_render)
+  set_tests_properties(Report.RenderCommandLine PROPERTIES TIMEOUT 300)
+endif()
+
 # install: a consumer project configured against an install prefix
 # Needs every installed target built (run it after a full build, as ctest normally is).
 add_test(NAME Install.FindPackageConsumer

@@ -2,6 +2,7 @@
 //
 //   meshes --(per shape, parallel)--> skeleton, descriptors, histograms
 //          ==(family barrier)==> clustering ==> pruning, co-segmentation --> DIR/...
+//   each finished shape: outputs + small renders (kept); at the end DIR/family.json, DIR/report.html
 
 #include "command.h"
 
@@ -10,13 +11,17 @@
 #include <cosk/io/write_run_outputs.h>
 #include <cosk/pipeline/run_family_sequential.h>
 #include <cosk/pipeline/shape_failure.h>
+#include <cosk/report/write_report.h>
 
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <mutex>
 
 namespace cosk::cli {
 
@@ -62,15 +67,34 @@ int run(const RunOptions& options) {
   const std::filesystem::path out = options.out;
   FamilyResult result;
   Tracer tracer;
+  // The report's pictures, rendered while each shape still holds its mesh.
+  std::map<std::string, ShapeImages> images;
+  std::mutex images_mutex;
+  const ReportParams report_params{};
+  double render_seconds = 0.0;  // summed over shapes
+  auto keep_images = [&](const ShapeOutcome& shape) {
+    const auto start = std::chrono::steady_clock::now();
+    ShapeImages pics = render_shape_images(shape, report_params.images);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    const std::lock_guard lock(images_mutex);
+    images.emplace(shape.name, std::move(pics));
+    render_seconds += took.count();
+  };
   if (options.engine == "sequential") {
     result = run_family_sequential(files, params);
-    for (const ShapeOutcome& shape : result.shapes) write_shape_outputs(out, shape);
+    for (const ShapeOutcome& shape : result.shapes) {
+      write_shape_outputs(out, shape);
+      keep_images(shape);
+    }
   } else {
     GraphOptions graph{.threads = options.threads,
                        .max_in_flight = options.max_in_flight,
                        .retain_meshes = false,  // outputs are written as shapes finish
                        .tracer = options.trace.empty() ? nullptr : &tracer};
-    graph.on_shape_done = [&out](const ShapeOutcome& shape) { write_shape_outputs(out, shape); };
+    graph.on_shape_done = [&out, &keep_images](const ShapeOutcome& shape) {
+      write_shape_outputs(out, shape);
+      keep_images(shape);
+    };
     if (isatty(STDERR_FILENO)) graph.on_progress = draw_progress;
     result = run_family_pipeline(files, params, graph);
     if (graph.on_progress) std::fputc('\n', stderr);
@@ -78,6 +102,12 @@ int run(const RunOptions& options) {
   for (const ShapeFailure& failure : result.failures) std::cerr << failure_line(failure) << '\n';
   nlohmann::json extra = {{"engine", options.engine}};
   write_family_json(out, result, params, extra);
+  const auto report_start = std::chrono::steady_clock::now();
+  write_report(out / "report.html", result, images, params, report_params);
+  const std::chrono::duration<double> report_took = std::chrono::steady_clock::now() - report_start;
+  std::cerr << "cosk run: report.html " << std::filesystem::file_size(out / "report.html") / 1024
+            << " KiB; renders " << render_seconds << " s (summed over shapes), page " << report_took.count()
+            << " s\n";
   if (!options.trace.empty()) tracer.write(options.trace);
   if (result.clustering.parts_suggested)
     std::cerr << "cosk run: --parts not given; using C = " << result.clustering.parts

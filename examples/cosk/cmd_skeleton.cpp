@@ -1,7 +1,8 @@
-// cosk skeleton MESH [--method mcf] [--threads N] --out S.ply [--json S.json]
+// cosk skeleton MESH [--method mcf] [--threads N] --out S.ply [--json S.json] [--cg S.cg]
 //
 //   read_mesh -> validate_mesh -> skeletonizer (mcf) -> resample_skeleton (~100 edges)
 //             -> feature_transform -> write_skeleton_ply (+ <stem>.corr) [+ write_skeleton_json]
+//             [+ write_skeleton_cg (Starlab/CGAL polyline)]
 //
 // The correspondence (vertex_to_node, face_to_edge) refers to the validated mesh (coincident
 // vertices merged, unused vertices dropped); it is written to `<out stem>.corr` beside the PLY
@@ -32,6 +33,7 @@ struct SkeletonArgs {
   std::string method = "mcf";
   std::string out;
   std::string json;
+  std::string cg;
   int edges = 100;
   int threads = 0;
 };
@@ -48,6 +50,7 @@ int run_skeleton(const SkeletonArgs& a) {
   write_skeleton_ply(a.out, skeleton);
   write_skeleton_corr(corr, skeleton);
   if (!a.json.empty()) write_skeleton_json(a.json, skeleton);
+  if (!a.cg.empty()) write_skeleton_cg(a.cg, skeleton);
   const SkeletonTopology t = skeleton_topology(skeleton);
   std::cout << name << ": " << skeleton.nodes.rows() << " nodes, " << skeleton.edges.rows()
             << " edges, " << t.leaves << " leaves, " << t.branch_nodes << " branch nodes, "
@@ -66,6 +69,7 @@ void register_skeleton(CLI::App& app, Action& selected) {
       ->capture_default_str();
   sub->add_option("--out", args->out, "skeleton PLY (correspondence goes to <stem>.corr)")->required();
   sub->add_option("--json", args->json, "also write nodes, edges, vertex_to_node, face_to_edge as JSON");
+  sub->add_option("--cg", args->cg, "also write the Starlab/CGAL .cg polyline format (nodes and edges)");
   sub->add_option("--edges", args->edges, "target number of edges after resampling")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

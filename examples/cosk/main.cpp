@@ -32,6 +32,7 @@ void register_info(CLI::App& app, Action& selected);
 void register_skeleton(CLI::App& app, Action& selected);
 void register_descriptors(CLI::App& app, Action& selected);
 void register_eval(CLI::App& app, Action& selected);
+void register_render(CLI::App& app, Action& selected);
 }  // namespace cosk::cli
 
 int main(int argc, char** argv) {
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
            register_skeleton,
            register_descriptors,
            register_eval,
+           register_render,
        })
     add(app, selected);
 

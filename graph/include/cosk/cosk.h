@@ -60,7 +60,12 @@
 
 #include <cosk/io/write_run_outputs.h>
 #include <cosk/mesh/input_face_map.h>
+#include <cosk/io/write_image.h>
+#include <cosk/report/embedding_2d.h>
 #include <cosk/report/palette.h>
+#include <cosk/report/render_mesh.h>
+#include <cosk/report/render_shape_images.h>
+#include <cosk/report/write_report.h>
 #include <cosk/skeleton/skeleton_stats.h>
 
 #include <cosk/pipeline/family_result.h>

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -103,10 +105,11 @@ Eigen::VectorXi json_ints(const json& j, const std::string& what, const char* fi
   return v;
 }
 
-Skeleton skeleton_from_json(const json& j, const std::string& what) {
+Skeleton skeleton_from_json(const json& j, const std::string& what, bool need_correspondence = true) {
   if (!j.is_object()) throw InvalidInput(with_context(what, "top level is not a JSON object"));
   for (const char* k : {"nodes", "edges", "vertex_to_node"})
-    if (!j.contains(k)) throw InvalidInput(with_context(what, std::string("missing \"") + k + "\""));
+    if (!j.contains(k) && (need_correspondence || std::string(k) != "vertex_to_node"))
+      throw InvalidInput(with_context(what, std::string("missing \"") + k + "\""));
   Skeleton s;
   const json& nodes = j["nodes"];
   if (!nodes.is_array()) throw InvalidInput(with_context(what, "nodes: not an array"));
@@ -128,7 +131,7 @@ Skeleton skeleton_from_json(const json& j, const std::string& what) {
       s.edges(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(c)) =
           json_number<int>(edges[e][c], what, "edges");
   }
-  s.vertex_to_node = json_ints(j["vertex_to_node"], what, "vertex_to_node");
+  if (j.contains("vertex_to_node")) s.vertex_to_node = json_ints(j["vertex_to_node"], what, "vertex_to_node");
   if (j.contains("face_to_edge")) s.face_to_edge = json_ints(j["face_to_edge"], what, "face_to_edge");
   return s;
 }
@@ -160,6 +163,7 @@ bool is_scalar_type(const std::string& t) {
 struct PlyData {
   MatX3d nodes;
   MatX2i edges;
+  Eigen::VectorXi labels;  // per edge when the edge element has a `label` property, else empty
 };
 
 PlyData read_ply(const fs::path& path) {
@@ -247,8 +251,9 @@ PlyData read_ply(const fs::path& path) {
       for (size_t i = 0; i < pts.size(); ++i) d.nodes.row(static_cast<Eigen::Index>(i)) = pts[i];
       have_vertex = true;
     } else if (e.name == "edge") {
-      const int i1 = index_of("vertex1"), i2 = index_of("vertex2");
+      const int i1 = index_of("vertex1"), i2 = index_of("vertex2"), il = index_of("label");
       if (i1 < 0 || i2 < 0) throw InvalidInput(with_context(what, "edge element lacks vertex1 vertex2"));
+      std::vector<int> labels;
       std::vector<std::array<int, 2>> es;
       es.reserve(static_cast<size_t>(std::min<long long>(e.count, 1 << 20)));
       for (long long r = 0; r < e.count; ++r) {
@@ -261,7 +266,14 @@ PlyData read_ply(const fs::path& path) {
           ab[static_cast<size_t>(c)] = static_cast<int>(x);
         }
         es.push_back(ab);
+        if (il >= 0) {
+          const double x = row[static_cast<size_t>(il)];
+          if (x != std::floor(x) || std::abs(x) > 1e9)
+            throw InvalidInput(with_context(what, "edge " + std::to_string(r) + ": non-integer label"));
+          labels.push_back(static_cast<int>(x));
+        }
       }
+      if (il >= 0) d.labels = Eigen::Map<Eigen::VectorXi>(labels.data(), static_cast<Eigen::Index>(labels.size()));
       d.edges.resize(static_cast<Eigen::Index>(es.size()), 2);
       for (size_t i = 0; i < es.size(); ++i)
         d.edges.row(static_cast<Eigen::Index>(i)) << es[i][0], es[i][1];
@@ -304,7 +316,107 @@ void read_corr(const fs::path& path, Skeleton& s) {
   if (in >> rest) throw InvalidInput(with_context(what, "unexpected trailing content '" + rest + "'"));
 }
 
+// Checks nodes and edges of a skeleton read without correspondence; `what` names the file.
+void validate_graph(const std::string& what, const MatX3d& nodes, const MatX2i& edges) {
+  Skeleton s;
+  s.nodes = nodes;
+  s.edges = edges;
+  s.vertex_to_node = Eigen::VectorXi::Zero(1);  // the graph check only
+  validate(what, s, -1, -1);
+}
+
+// Starlab/CGAL polyline skeleton: "# D:3 NV:n NE:m", then "v x y z" and "e i j" (1-based).
+PlyData read_cg(const fs::path& path) {
+  const std::string what = label_of(path);
+  std::ifstream in(path);
+  if (!in) throw IoError(with_context(what, "cannot open for reading"));
+  std::vector<Vec3> nodes;
+  std::vector<std::array<int, 2>> edges;
+  long long nv = -1, ne = -1;
+  std::string line;
+  long long line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string kw;
+    if (!(ls >> kw)) continue;
+    const std::string at = "line " + std::to_string(line_no) + ": ";
+    if (kw[0] == '#') {
+      std::string tok;
+      while (ls >> tok) {
+        if (tok.rfind("NV:", 0) == 0) nv = std::atoll(tok.c_str() + 3);
+        if (tok.rfind("NE:", 0) == 0) ne = std::atoll(tok.c_str() + 3);
+      }
+    } else if (kw == "v") {
+      Vec3 p;
+      if (!(ls >> p.x() >> p.y() >> p.z())) throw InvalidInput(with_context(what, at + "expected 'v x y z'"));
+      if (nodes.size() >= static_cast<size_t>(max_count)) throw InvalidInput(with_context(what, "too many nodes"));
+      nodes.push_back(p);
+    } else if (kw == "e") {
+      long long a = 0, b = 0;
+      if (!(ls >> a >> b)) throw InvalidInput(with_context(what, at + "expected 'e i j'"));
+      if (a < 1 || b < 1 || a > max_count || b > max_count)
+        throw InvalidInput(with_context(what, at + "edge index out of range (1-based)"));
+      if (edges.size() >= static_cast<size_t>(max_count)) throw InvalidInput(with_context(what, "too many edges"));
+      edges.push_back({static_cast<int>(a - 1), static_cast<int>(b - 1)});
+    } else {
+      throw InvalidInput(with_context(what, at + "unknown record '" + kw + "'"));
+    }
+  }
+  if (nv >= 0 && nv != static_cast<long long>(nodes.size()))
+    throw InvalidInput(with_context(what, "header says NV:" + std::to_string(nv) + ", file has " +
+                                              std::to_string(nodes.size()) + " vertices"));
+  if (ne >= 0 && ne != static_cast<long long>(edges.size()))
+    throw InvalidInput(with_context(what, "header says NE:" + std::to_string(ne) + ", file has " +
+                                              std::to_string(edges.size()) + " edges"));
+  PlyData d;
+  d.nodes.resize(static_cast<Eigen::Index>(nodes.size()), 3);
+  for (size_t i = 0; i < nodes.size(); ++i) d.nodes.row(static_cast<Eigen::Index>(i)) = nodes[i];
+  d.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  for (size_t i = 0; i < edges.size(); ++i) d.edges.row(static_cast<Eigen::Index>(i)) << edges[i][0], edges[i][1];
+  return d;
+}
+
 }  // namespace
+
+void write_skeleton_cg(const fs::path& path, const Skeleton& s) {
+  std::ofstream out = open_out(path);
+  out << "# D:3 NV:" << s.nodes.rows() << " NE:" << s.edges.rows() << '\n';
+  for (Eigen::Index i = 0; i < s.nodes.rows(); ++i)
+    out << "v " << s.nodes(i, 0) << ' ' << s.nodes(i, 1) << ' ' << s.nodes(i, 2) << '\n';
+  for (Eigen::Index e = 0; e < s.edges.rows(); ++e)
+    out << "e " << s.edges(e, 0) + 1 << ' ' << s.edges(e, 1) + 1 << '\n';
+  finish(out, path);
+}
+
+SkeletonGraph read_skeleton_graph(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string what = label_of(path);
+  SkeletonGraph g;
+  if (ext == ".json") {
+    const json j = parse_json_file(path);
+    Skeleton s = skeleton_from_json(j, what, false);
+    g.nodes = std::move(s.nodes);
+    g.edges = std::move(s.edges);
+    if (j.contains("edge_labels")) g.edge_labels = json_ints(j["edge_labels"], what, "edge_labels");
+  } else if (ext == ".ply" || ext == ".cg") {
+    PlyData d = ext == ".ply" ? read_ply(path) : read_cg(path);
+    g.nodes = std::move(d.nodes);
+    g.edges = std::move(d.edges);
+    g.edge_labels = std::move(d.labels);
+  } else {
+    throw InvalidInput(with_context(what, "unknown skeleton format (expected .ply, .json or .cg)"));
+  }
+  validate_graph(what, g.nodes, g.edges);
+  if (g.edge_labels.size() > 0 && g.edge_labels.size() != g.edges.rows())
+    throw InvalidInput(with_context(what, "edge_labels: " + std::to_string(g.edge_labels.size()) +
+                                              " values for " + std::to_string(g.edges.rows()) + " edges"));
+  if (g.edge_labels.size() > 0 && g.edge_labels.minCoeff() < 0)
+    throw InvalidInput(with_context(what, "negative edge label"));
+  return g;
+}
 
 void write_skeleton_ply(const fs::path& path, const Skeleton& s, const Eigen::VectorXi* labels) {
   check_labels(path, s, labels);

@@ -89,4 +89,11 @@ struct Segmentation {
   Eigen::VectorXi face_label;  ///< `#F` part label in [0, C)
 };
 
+/// An 8-bit RGB raster image, rows top to bottom, pixels left to right.
+struct Image {
+  int width = 0;                  ///< pixels
+  int height = 0;                 ///< pixels
+  std::vector<std::uint8_t> rgb;  ///< `height * width * 3` bytes, row-major, R G B per pixel
+};
+
 }  // namespace cosk

@@ -30,6 +30,24 @@ void write_skeleton_json(const std::filesystem::path& path, const Skeleton& skel
 /// vertex_to_node and, when present, face_to_edge. \throws IoError.
 void write_skeleton_corr(const std::filesystem::path& path, const Skeleton& skeleton);
 
+/// Writes `skeleton` in the Starlab/CGAL `.cg` polyline format: a `# D:3 NV:n NE:m` header,
+/// `v x y z` per node, `e i j` per edge (1-based node indices). Nodes and edges only.
+/// \throws IoError when the file cannot be written.
+void write_skeleton_cg(const std::filesystem::path& path, const Skeleton& skeleton);
+
+/// Nodes and edges of a skeleton file, with its per-edge labels when it has them.
+struct SkeletonGraph {
+  MatX3d nodes;                 ///< `#N x 3`
+  MatX2i edges;                 ///< `#E x 2` node indices (0-based)
+  Eigen::VectorXi edge_labels;  ///< `#E` (PLY `label` property, JSON "edge_labels"), or empty
+};
+
+/// Reads only the graph of a skeleton file (no correspondence needed): `.ply` (format above),
+/// `.json` (format above, vertex_to_node optional) or `.cg`. Indices, counts and numbers are
+/// checked as in `read_skeleton`. \throws IoError when the file cannot be opened, InvalidInput
+/// (naming the file) when its content is malformed.
+SkeletonGraph read_skeleton_graph(const std::filesystem::path& path);
+
 /// Reads an external skeleton with its correspondence: a `.json` file (format above), or a
 /// `.ply` file (format above) whose vertex_to_node comes from `<stem>.corr` or `<stem>.json`
 /// beside it. Every count, index and number is checked: node indices of edges and of
