@@ -17,6 +17,7 @@
 #include <cosk/report/render_mesh.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>

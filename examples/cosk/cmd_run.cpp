@@ -51,7 +51,7 @@ void draw_progress(const Progress& p) {
 
 int run(const RunOptions& options) {
   PipelineParams params;
-  params.method = options.method == "contraction" ? SkeletonMethod::contraction : SkeletonMethod::mcf;
+  params.method = parse_skeleton_method(options.method);  // (report branch: main lacked SkeletonMethod::contraction)
   params.parts = options.parts;
   params.seed = options.seed;
   params.error_policy = options.fail_fast ? ErrorPolicy::fail_fast : ErrorPolicy::skip_shape;

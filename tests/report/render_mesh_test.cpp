@@ -77,7 +77,7 @@ TEST(RenderMesh, ColoursComeFromThePaletteTimesShading) {
   const Mesh capsule = make_capsule(1.0, 0.3, 0.06);
   Eigen::VectorXi labels(capsule.F.rows());
   for (Eigen::Index f = 0; f < labels.size(); ++f)
-    labels(f) = static_cast<int>(std::floor((capsule.V(capsule.F(f, 0), 0) + 1.3) / 0.65));  // 0..3
+    labels(f) = std::min(3, static_cast<int>(std::floor((capsule.V(capsule.F(f, 0), 0) + 1.3) / 0.65)));  // 0..3
   const RenderParams params{.width = 160, .height = 160, .view = ViewDirection::three_quarter, .ambient = 0.35};
   const Image im = render_mesh(capsule, {.face_labels = &labels}, params);
   size_t checked = 0;

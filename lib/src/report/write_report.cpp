@@ -44,7 +44,7 @@ std::string css_color(int label) {
   return buf;
 }
 
-std::string method_name(SkeletonMethod m) { return m == SkeletonMethod::contraction ? "contraction" : "mcf"; }
+std::string method_name(SkeletonMethod m) { return m == SkeletonMethod::mcf ? "mcf" : "other"; }
 
 constexpr const char* kCss = R"(
 body{font-family:sans-serif;margin:24px;color:#222;background:#fff}
