@@ -30,3 +30,6 @@ endif()
 
 # Family clustering at 2k, 20k, 100k edges.
 cosk_add_bench(bench_family family_bench.cpp)
+
+# Report: the rasteriser, PNG encoding and the 2-D embedding, at 1 and 2 threads.
+cosk_add_bench(bench_report report_bench.cpp)
