@@ -1,4 +1,4 @@
-// cosk run INPUT... --parts C --out DIR: the whole co-skeleton pipeline on a family.
+// cosk run INPUT... --parts C --out DIR [--truth LABELS_DIR]: the whole co-skeleton pipeline on a family.
 //
 //   meshes --(per shape, parallel)--> skeleton, descriptors, histograms
 //          ==(family barrier)==> clustering ==> pruning, co-segmentation --> DIR/...
@@ -8,7 +8,12 @@
 
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/graph/trace.h>
+#include <cosk/core/errors.h>
+#include <cosk/io/labels_io.h>
+#include <cosk/io/segmentation_io.h>
 #include <cosk/io/write_run_outputs.h>
+#include <cosk/mesh/measures.h>
+#include <cosk/segment/evaluate_segmentation.h>
 #include <cosk/pipeline/run_family_sequential.h>
 #include <cosk/pipeline/shape_failure.h>
 #include <cosk/report/write_report.h>
@@ -17,6 +22,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -40,7 +46,68 @@ struct RunOptions {
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
+  std::string truth;  // folder of <name>.seg or <name>_labels.txt: accuracy in the report
 };
+
+// What the report's accuracy needs of a shape once its mesh is gone: labels and face areas in
+// the input's face order.
+struct ScoredShape {
+  Eigen::VectorXi predicted;
+  Eigen::VectorXd area;
+};
+
+// Eq. 8 per shape (under the one family matching) and per family, for the shapes whose truth
+// is in `dir` (<name>_labels.txt, names mapped to family ids, or <name>.seg). Shapes without a
+// truth file are left out; an unreadable truth file is one line on stderr.
+void score(const std::filesystem::path& dir, const std::map<std::string, ScoredShape>& shapes,
+           ReportParams& report) {
+  std::vector<LabelledShape> labelled;
+  std::vector<std::vector<std::string>> names_of;
+  for (const auto& [name, s] : shapes) {
+    const auto txt = dir / (name + "_labels.txt"), seg = dir / (name + ".seg");
+    try {
+      LabelledShape l{.name = name, .predicted = s.predicted, .truth = {}, .face_area = s.area};
+      std::vector<std::string> names;
+      if (std::filesystem::exists(txt)) {
+        FaceLabels fl = read_face_labels(txt, {.face_count = static_cast<int>(s.predicted.size())});
+        l.truth = fl.face_label;
+        names = fl.names;
+      } else if (std::filesystem::exists(seg)) {
+        l.truth = read_segmentation(seg, {.expected_faces = s.predicted.size()});
+      } else {
+        continue;
+      }
+      labelled.push_back(std::move(l));
+      names_of.push_back(std::move(names));
+    } catch (const std::exception& e) {
+      std::cerr << "cosk run: truth of " << name << ": " << e.what() << '\n';
+    }
+  }
+  std::vector<std::string> all;
+  for (const auto& n : names_of) all.insert(all.end(), n.begin(), n.end());
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  for (size_t i = 0; i < labelled.size(); ++i) {
+    if (names_of[i].empty()) continue;
+    for (Eigen::Index f = 0; f < labelled[i].truth.size(); ++f)
+      if (labelled[i].truth(f) >= 0)
+        labelled[i].truth(f) = static_cast<int>(
+            std::lower_bound(all.begin(), all.end(), names_of[i][static_cast<size_t>(labelled[i].truth(f))]) -
+            all.begin());
+  }
+  if (labelled.empty()) {
+    std::cerr << "cosk run: no truth files for the shapes in " << dir.string() << '\n';
+    return;
+  }
+  try {
+    const FamilyAccuracy acc = family_accuracy(labelled);
+    report.family_accuracy = acc.accuracy;
+    for (size_t i = 0; i < labelled.size(); ++i) report.accuracy[labelled[i].name] = acc.shape_accuracy[i];
+    std::cerr << "cosk run: family accuracy " << acc.accuracy << " over " << labelled.size() << " shapes\n";
+  } catch (const InvalidInput& e) {
+    std::cerr << "cosk run: accuracy: " << e.what() << '\n';
+  }
+}
 
 // Draws "cosk run: analysed 7/20, finished 3/20, failed 1" on one terminal line.
 void draw_progress(const Progress& p) {
@@ -70,14 +137,26 @@ int run(const RunOptions& options) {
   // The report's pictures, rendered while each shape still holds its mesh.
   std::map<std::string, ShapeImages> images;
   std::mutex images_mutex;
-  const ReportParams report_params{};
+  ReportParams report_params{};
+  std::map<std::string, ScoredShape> scored;
   double render_seconds = 0.0;  // summed over shapes
   auto keep_images = [&](const ShapeOutcome& shape) {
     const auto start = std::chrono::steady_clock::now();
     ShapeImages pics = render_shape_images(shape, report_params.images);
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    ScoredShape sc;
+    if (!options.truth.empty() && shape.mesh && shape.segmentation) {
+      const Eigen::VectorXd area = face_areas(*shape.mesh);
+      sc.predicted.resize(shape.input_face.size());
+      sc.area.resize(shape.input_face.size());
+      for (Eigen::Index f = 0; f < shape.input_face.size(); ++f) {
+        sc.predicted(f) = shape.segmentation->face_label(shape.input_face(f));
+        sc.area(f) = area(shape.input_face(f));
+      }
+    }
     const std::lock_guard lock(images_mutex);
     images.emplace(shape.name, std::move(pics));
+    if (sc.predicted.size() > 0) scored.emplace(shape.name, std::move(sc));
     render_seconds += took.count();
   };
   if (options.engine == "sequential") {
@@ -102,6 +181,7 @@ int run(const RunOptions& options) {
   for (const ShapeFailure& failure : result.failures) std::cerr << failure_line(failure) << '\n';
   nlohmann::json extra = {{"engine", options.engine}};
   write_family_json(out, result, params, extra);
+  if (!options.truth.empty()) score(options.truth, scored, report_params);
   const auto report_start = std::chrono::steady_clock::now();
   write_report(out / "report.html", result, images, params, report_params);
   const std::chrono::duration<double> report_took = std::chrono::steady_clock::now() - report_start;
@@ -140,6 +220,9 @@ void register_run(CLI::App& app, Action& selected) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--engine", options->engine, "flow graph, or the sequential reference")
       ->check(CLI::IsMember({"graph", "sequential"}));
+  sub->add_option("--truth", options->truth,
+                  "folder of true labels (<name>.seg or <name>_labels.txt): accuracy in report.html")
+      ->check(CLI::ExistingDirectory);
   add_threads_option(*sub, options->threads);
   sub->callback([options, &selected] {
     selected = [options] { return with_threads(options->threads, [&] { return run(*options); }); };
