@@ -1,4 +1,4 @@
-// cosk render MESH [--skeleton S.ply|.json|.cg] [--labels L.seg] [--view front|side|top|three-quarter]
+// cosk render MESH [--skeleton S.ply|.json|.cg] [--labels L.seg] [--view front|side|top|three-quarter|auto]
 //             [--size N] --out IMG.png|IMG.svg [--threads N]
 //
 //   read_mesh (input face order) [+ read_segmentation] [+ read_skeleton_graph]
@@ -84,8 +84,8 @@ void register_render(CLI::App& app, Action& selected) {
   sub->add_option("MESH", args->mesh, "mesh file (.off, .obj, .ply, .stl)")->required();
   sub->add_option("--skeleton", args->skeleton, "skeleton to overlay (.ply, .json or .cg; PLY/JSON edge labels colour it)");
   sub->add_option("--labels", args->labels, "per-face labels (.seg, input face order)");
-  sub->add_option("--view", args->view, "view direction")
-      ->check(CLI::IsMember({"front", "side", "top", "three-quarter"}))
+  sub->add_option("--view", args->view, "view direction (auto: the axis view showing most of the mesh)")
+      ->check(CLI::IsMember({"front", "side", "top", "three-quarter", "auto"}))
       ->capture_default_str();
   sub->add_option("--size", args->size, "image side, pixels")->check(CLI::Range(16, 4096))->capture_default_str();
   sub->add_flag("--depth-test", args->depth_test, "hide skeleton parts behind the surface (default: on top)");

@@ -15,7 +15,7 @@ head -1 "$work/k.cg" | grep -qE '^# D:3 NV:[0-9]+ NE:[0-9]+$' || { echo "bad .cg
 grep -q '^e 1 ' "$work/k.cg" || grep -qE '^e [0-9]+ 1$' "$work/k.cg" || { echo ".cg edges not 1-based"; exit 1; }
 "$cosk" render "$mesh" --labels "$seg" --skeleton "$work/k.ply" --view front --size 96 --out "$work/a.png"
 "$cosk" render "$mesh" --skeleton "$work/k.cg" --view side --out "$work/b.svg" --threads 1
-"$cosk" render "$mesh" --out "$work/c.png" --view three-quarter
+"$cosk" render "$mesh" --out "$work/c.png" --view auto
 [[ $(head -c 4 "$work/a.png" | tail -c 3) == PNG ]] || { echo "a.png is not a PNG"; exit 1; }
 grep -q '<svg' "$work/b.svg" && grep -q 'data:image/png;base64,' "$work/b.svg" || { echo "bad SVG"; exit 1; }
 [[ $(head -c 4 "$work/c.png" | tail -c 3) == PNG ]] || { echo "c.png is not a PNG"; exit 1; }

@@ -150,6 +150,22 @@ TEST(RenderMesh, ViewDirectionsShowDifferentSilhouettes) {
   EXPECT_EQ(parse_view_direction(view_direction_name(ViewDirection::top)), ViewDirection::top);
 }
 
+TEST(RenderMesh, BestAxisViewShowsTheLargestBoundingBoxFace) {
+  Mesh flat = make_capsule(1.0, 0.3, 0.06);  // along x
+  EXPECT_EQ(best_axis_view(flat), ViewDirection::front);  // front and top tie: front
+  flat.V.col(1) *= 0.1;                                    // flat in y: seen from the top
+  EXPECT_EQ(best_axis_view(flat), ViewDirection::top);
+  Mesh upright = make_capsule(1.0, 0.3, 0.06);
+  upright.V.col(0).swap(upright.V.col(2));                 // along z, flat in x
+  upright.V.col(0) *= 0.2;
+  EXPECT_EQ(best_axis_view(upright), ViewDirection::side);
+  EXPECT_EQ(best_axis_view(Mesh{}), ViewDirection::front);
+  // Rendering with best_axis is rendering with the resolved direction.
+  EXPECT_EQ(render_mesh(flat, {.width = 64, .height = 64, .view = ViewDirection::best_axis}).rgb,
+            render_mesh(flat, {.width = 64, .height = 64, .view = ViewDirection::top}).rgb);
+  EXPECT_EQ(parse_view_direction("auto"), ViewDirection::best_axis);
+}
+
 TEST(RenderMesh, RejectsBadInput) {
   const Mesh sphere = make_icosphere(1);
   EXPECT_THROW(render_mesh(sphere, {.width = 0}), InvalidInput);

@@ -31,6 +31,7 @@ Camera camera_for(ViewDirection view) {
     case ViewDirection::side: toward = {1, 0, 0}; up = {0, 1, 0}; break;
     case ViewDirection::top: toward = {0, 1, 0}; up = {0, 0, -1}; break;
     case ViewDirection::three_quarter:
+    case ViewDirection::best_axis:  // resolved by the caller
       toward = Vec3(1.0, 0.6, 1.0).normalized();
       up = (Vec3(0, 1, 0) - toward.y() * toward).normalized();
       break;
@@ -51,13 +52,22 @@ struct Projected {
 
 }  // namespace
 
+ViewDirection best_axis_view(const Mesh& mesh) {
+  if (mesh.V.rows() == 0) return ViewDirection::front;
+  const Vec3 e = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).transpose();
+  const double front = e.x() * e.y(), side = e.z() * e.y(), top = e.x() * e.z();
+  if (front >= side && front >= top) return ViewDirection::front;
+  return side >= top ? ViewDirection::side : ViewDirection::top;
+}
+
 ViewDirection parse_view_direction(const std::string& name) {
+  if (name == "auto") return ViewDirection::best_axis;
   if (name == "front") return ViewDirection::front;
   if (name == "side") return ViewDirection::side;
   if (name == "top") return ViewDirection::top;
   if (name == "three-quarter" || name == "three_quarter" || name == "34")
     return ViewDirection::three_quarter;
-  throw InvalidInput("unknown view direction '" + name + "' (front, side, top, three-quarter)");
+  throw InvalidInput("unknown view direction '" + name + "' (front, side, top, three-quarter, auto)");
 }
 
 std::string view_direction_name(ViewDirection view) {
@@ -66,6 +76,7 @@ std::string view_direction_name(ViewDirection view) {
     case ViewDirection::side: return "side";
     case ViewDirection::top: return "top";
     case ViewDirection::three_quarter: return "three-quarter";
+    case ViewDirection::best_axis: return "auto";
   }
   return "front";
 }
@@ -100,7 +111,8 @@ Image render_mesh(const Mesh& mesh, const RenderLayers& layers, const RenderPara
   }
 
   // Fit the view to the projected bounding box of the mesh and the skeleton nodes.
-  const Camera cam = camera_for(params.view);
+  const Camera cam =
+      camera_for(params.view == ViewDirection::best_axis ? best_axis_view(mesh) : params.view);
   double umin = std::numeric_limits<double>::infinity(), umax = -umin, vmin = umin, vmax = -umin;
   double zmin = umin, zmax = -umin;
   auto extend = [&](const Vec3& p) {

@@ -13,7 +13,8 @@ ShapeImages render_shape_images(const ShapeOutcome& shape, const ShapeImageParam
     throw InvalidInput(shape.name + ": " + std::to_string(labels->size()) + " face labels for " +
                        std::to_string(mesh.F.rows()) + " faces");
   ShapeImages out{shape.name, {}};
-  for (const ViewDirection view : params.views) {
+  for (ViewDirection view : params.views) {
+    if (view == ViewDirection::best_axis) view = best_axis_view(mesh);
     const RenderParams rp{.width = params.size,
                           .height = params.size,
                           .view = view,

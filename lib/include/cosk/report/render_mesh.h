@@ -17,9 +17,15 @@ enum class ViewDirection {
   side,           ///< camera on +x looking towards -x
   top,            ///< camera on +y looking down
   three_quarter,  ///< camera on (+1, +0.6, +1) looking at the centre
+  best_axis,      ///< front, side or top: the one showing the largest bounding-box face of the
+                  ///< mesh (Princeton shapes are not consistently upright)
 };
 
-/// Parses "front", "side", "top", "three-quarter" (or "three_quarter", "34").
+/// `front`, `side` or `top`, whichever projects the axis-aligned bounding box of `mesh` to the
+/// largest area (ties: in that order). An empty mesh gives `front`.
+ViewDirection best_axis_view(const Mesh& mesh);
+
+/// Parses "front", "side", "top", "three-quarter" (or "three_quarter", "34"), "auto" (best_axis).
 /// \throws InvalidInput on anything else.
 ViewDirection parse_view_direction(const std::string& name);
 

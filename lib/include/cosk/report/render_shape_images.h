@@ -14,7 +14,7 @@ namespace cosk {
 
 /// One view direction of a shape: two PNG images (encoded bytes).
 struct ShapeView {
-  ViewDirection view = ViewDirection::front;  ///< direction of both images
+  ViewDirection view = ViewDirection::front;  ///< direction of both images (best_axis resolved)
   std::string skeleton_png;    ///< segmentation colours + initial skeleton (dark grey)
   std::string coskeleton_png;  ///< segmentation colours + co-skeleton (edge label colours)
 };
@@ -26,7 +26,8 @@ struct ShapeImages {
 };
 
 struct ShapeImageParams {
-  std::vector<ViewDirection> views{ViewDirection::front, ViewDirection::side};  ///< directions
+  std::vector<ViewDirection> views{ViewDirection::best_axis,
+                                   ViewDirection::three_quarter};  ///< view directions
   int size = 260;              ///< square image side, pixels
   double mesh_opacity = 0.6;   ///< face colours blended towards white so skeletons stand out
 };

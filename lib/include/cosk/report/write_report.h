@@ -6,7 +6,8 @@
 /// Family: summary, the 2-D embedding of all skeleton edges coloured by cluster (paper Fig. 5),
 /// the five alpha weights (bar chart), per-stage timings, failures, accuracy when given.
 /// Per shape: the mesh coloured by co-segmentation label with the initial skeleton and, beside
-/// it, the labelled co-skeleton (paper Figs. 2 and 9) from each rendered view; node/edge counts.
+/// it, the labelled co-skeleton (paper Figs. 2 and 9) from each rendered view (default: the best
+/// axis view and a three-quarter view); node/edge counts.
 
 #include <cosk/pipeline/family_result.h>
 #include <cosk/pipeline/pipeline_params.h>
