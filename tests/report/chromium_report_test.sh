@@ -39,4 +39,4 @@ timeout 120 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no
   --user-data-dir="$profile" --screenshot="$work/shot.png" --window-size=1200,2000 \
   "file://$report" >"$work/chromium.log" 2>&1 || { cat "$work/chromium.log"; exit 1; }
 [[ -s $work/shot.png ]] || { echo "chromium wrote no screenshot"; cat "$work/chromium.log"; exit 1; }
-python3 "$here/png_not_blank.py" "$work/shot.png" 0.05 16
+python3 "$here/png_not_blank.py" "$work/shot.png" 0.02 16

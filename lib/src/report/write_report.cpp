@@ -56,7 +56,7 @@ th{background:#f2f2f2} td.num{text-align:right;font-variant-numeric:tabular-nums
 .plots{display:flex;flex-wrap:wrap;gap:24px;align-items:flex-start}
 .plot{border:1px solid #ddd;padding:8px}
 .shapes{display:flex;flex-wrap:wrap;gap:16px}
-.shape{border:1px solid #ccc;padding:10px;border-radius:4px}
+.shape{border:1px solid #ccc;padding:10px;border-radius:4px;width:min-content}
 .views{display:grid;grid-template-columns:repeat(2,auto);gap:4px}
 .views figure{margin:0} .views img{display:block;border:1px solid #eee}
 figcaption{font-size:11px;color:#555;text-align:center}
@@ -168,6 +168,15 @@ std::string report_html(const FamilyResult& result, const std::map<std::string, 
   for (const auto& [stage, seconds] : result.stage_seconds)
     h << "<tr><td>" << escape(stage) << "</td><td class=\"num\">" << fmt("%.2f", seconds) << "</td></tr>\n";
   h << "<tr><th>wall clock</th><th class=\"num\">" << fmt("%.2f", result.wall_seconds) << "</th></tr></table>\n</div>\n";
+  if (!params.accuracy.empty()) {
+    h << "<div class=\"plot\"><h3>Accuracy (Eq. 8, one matching for the family)</h3>\n"
+         "<table><tr><th>shape</th><th>accuracy</th></tr>\n";
+    for (const auto& [name, a] : params.accuracy)
+      h << "<tr><td>" << escape(name) << "</td><td class=\"num\">" << fmt("%.1f", 100 * a) << " %</td></tr>\n";
+    if (params.family_accuracy >= 0)
+      h << "<tr><th>family</th><th class=\"num\">" << fmt("%.1f", 100 * params.family_accuracy) << " %</th></tr>\n";
+    h << "</table>\n</div>\n";
+  }
   h << "</div>\n";
 
   h << "<h2>Failures</h2>\n";
@@ -181,14 +190,6 @@ std::string report_html(const FamilyResult& result, const std::map<std::string, 
     h << "</table>\n";
   }
 
-  if (!params.accuracy.empty()) {
-    h << "<h2>Accuracy</h2>\n<table><tr><th>shape</th><th>accuracy</th></tr>\n";
-    for (const auto& [name, a] : params.accuracy)
-      h << "<tr><td>" << escape(name) << "</td><td class=\"num\">" << fmt("%.1f", 100 * a) << " %</td></tr>\n";
-    if (params.family_accuracy >= 0)
-      h << "<tr><th>family</th><th class=\"num\">" << fmt("%.1f", 100 * params.family_accuracy) << " %</th></tr>\n";
-    h << "</table>\n";
-  }
 
   h << "<h2>Shapes</h2>\n<div class=\"shapes\">\n";
   for (const ShapeOutcome& shape : result.shapes) {

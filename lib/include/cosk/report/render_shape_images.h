@@ -28,7 +28,7 @@ struct ShapeImages {
 struct ShapeImageParams {
   std::vector<ViewDirection> views{ViewDirection::best_axis,
                                    ViewDirection::three_quarter};  ///< view directions
-  int size = 260;              ///< square image side, pixels
+  int size = 240;              ///< square image side, pixels
   double mesh_opacity = 0.6;   ///< face colours blended towards white so skeletons stand out
 };
 
