@@ -141,6 +141,7 @@ int run(const RunOptions& options) {
   std::map<std::string, ScoredShape> scored;
   double render_seconds = 0.0;  // summed over shapes
   auto keep_images = [&](const ShapeOutcome& shape) {
+    if (!shape.mesh) return;  // nothing to draw: the report shows the shape's counts only
     const auto start = std::chrono::steady_clock::now();
     ShapeImages pics = render_shape_images(shape, report_params.images);
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
