@@ -30,6 +30,19 @@ endif()
 
 # Family clustering at 2k, 20k, 100k edges.
 cosk_add_bench(bench_family family_bench.cpp)
+# io: our readers vs OpenMesh's on the same files; validation and mesh_info scaling.
+cosk_add_bench(bench_io io_bench.cpp)
+target_link_libraries(bench_io PRIVATE OpenMeshCore)
+cosk_add_bench(bench_skeleton_contraction skeleton_contraction_bench.cpp)
+
+# Skeleton quality report on given meshes (a measurement tool, not a timing benchmark).
+add_executable(skeleton_quality skeleton_quality.cpp)
+target_link_libraries(skeleton_quality PRIVATE cosk::cosk cosk_warnings)
+set_target_properties(skeleton_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+cosk_add_bench(bench_segment segment_bench.cpp)
+
+# The whole pipeline: sequential reference vs flow graph, 1..N threads, 4..64 shapes.
+cosk_add_bench(bench_pipeline pipeline_bench.cpp)
 
 # Report: the rasteriser, PNG encoding and the 2-D embedding, at 1 and 2 threads.
 cosk_add_bench(bench_report report_bench.cpp)

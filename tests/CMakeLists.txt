@@ -54,6 +54,19 @@ cosk_add_test(test_skeleton_io
 cosk_add_test(test_skeleton_mcf
   skeleton/extract_skeleton_mcf_test.cpp
 )
+if(TARGET cosk_cli)
+  add_test(NAME CliSkeleton.WritesPlyCorrJson
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                   -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/good/cube_quads.obj
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_skeleton_good -DEXPECT=0
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/skeleton/cli_skeleton_check.cmake)
+  add_test(NAME CliSkeleton.OpenMeshExitsThree
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli>
+                   -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/bad/open_box.off
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_skeleton_bad -DEXPECT=3
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/skeleton/cli_skeleton_check.cmake)
+  set_tests_properties(CliSkeleton.WritesPlyCorrJson CliSkeleton.OpenMeshExitsThree PROPERTIES TIMEOUT 120)
+endif()
 cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
   skeleton/resample_skeleton_test.cpp
@@ -96,6 +109,7 @@ cosk_add_test(test_family
 cosk_add_test(test_prune
   prune/prune_semantic_test.cpp
   prune/prune_skeleton_test.cpp
+  prune/family_chain_test.cpp
 )
 
 # segment
@@ -135,6 +149,12 @@ cosk_add_test(test_graph
 )
 
 # pipeline
+if(TARGET cosk_cli)
+  add_test(NAME CliRun.RunsTheFamilyAndBlends
+           COMMAND ${CMAKE_COMMAND} -DCOSK=$<TARGET_FILE:cosk_cli> -DDIR=${PROJECT_BINARY_DIR}/scratch/cli_run
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_check.cmake)
+  set_tests_properties(CliRun.RunsTheFamilyAndBlends PROPERTIES TIMEOUT 900)
+endif()
 cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )

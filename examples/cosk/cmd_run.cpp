@@ -6,9 +6,9 @@
 
 #include "command.h"
 
+#include <cosk/core/errors.h>
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/graph/trace.h>
-#include <cosk/core/errors.h>
 #include <cosk/io/labels_io.h>
 #include <cosk/io/segmentation_io.h>
 #include <cosk/io/write_run_outputs.h>
@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -46,6 +47,7 @@ struct RunOptions {
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
+  std::string dot;
   std::string truth;  // folder of <name>.seg or <name>_labels.txt: accuracy in the report
 };
 
@@ -118,7 +120,7 @@ void draw_progress(const Progress& p) {
 
 int run(const RunOptions& options) {
   PipelineParams params;
-  params.method = parse_skeleton_method(options.method);  // (report branch: main lacked SkeletonMethod::contraction)
+  params.method = options.method == "contraction" ? SkeletonMethod::contraction : SkeletonMethod::mcf;
   params.parts = options.parts;
   params.seed = options.seed;
   params.error_policy = options.fail_fast ? ErrorPolicy::fail_fast : ErrorPolicy::skip_shape;
@@ -190,6 +192,11 @@ int run(const RunOptions& options) {
             << " KiB; renders " << render_seconds << " s (summed over shapes), page " << report_took.count()
             << " s\n";
   if (!options.trace.empty()) tracer.write(options.trace);
+  if (!options.dot.empty()) {
+    std::ofstream dot(options.dot);
+    dot << pipeline_dot();
+    if (!dot) throw IoError(options.dot + ": cannot write");
+  }
   if (result.clustering.parts_suggested)
     std::cerr << "cosk run: --parts not given; using C = " << result.clustering.parts
               << " suggested by the eigengap\n";
@@ -219,6 +226,7 @@ void register_run(CLI::App& app, Action& selected) {
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--dot", options->dot, "write the flow graph as Graphviz DOT");
   sub->add_option("--engine", options->engine, "flow graph, or the sequential reference")
       ->check(CLI::IsMember({"graph", "sequential"}));
   sub->add_option("--truth", options->truth,

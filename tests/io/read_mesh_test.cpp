@@ -10,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <bit>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -182,7 +185,10 @@ TEST(ReadMesh, ReadsPlyAsciiLittleAndBigEndian) {
 
 TEST(ReadMesh, ReadsStlAsciiAndBinaryAndWeldsCorners) {
   const Mesh m = float_sphere();
+  std::string upper = to_stl_ascii(m);
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   for (const auto& [name, bytes] : {std::pair<std::string, std::string>{"a.stl", to_stl_ascii(m)},
+                                    {"upper.stl", "\xEF\xBB\xBF" + upper},
                                     {"b.stl", to_stl_binary(m)},
                                     {"solid_header.stl", to_stl_binary(m, "solid but binary")}}) {
     SCOPED_TRACE(name);
@@ -248,6 +254,18 @@ TEST(ReadMesh, MissingFileFolderAndUnknownExtension) {
   expect_invalid(dir / "folder.off", "folder");
   expect_invalid(write("shape.xyz", tetra_off), "unknown extension");
   expect_invalid(write("shape", tetra_off), "unknown extension");
+}
+
+TEST(ReadMesh, WrongExtensionIsReportedWithAHint) {
+  const Mesh m = make_icosphere(1);
+  expect_invalid(write("really_ply.off", to_ply(m, "ascii")), "looks like a .ply file");
+  expect_invalid(write("really_off.stl", to_off(m)), "looks like a .off file");
+}
+
+TEST(ReadMesh, NonRegularFilesAreRejectedWithoutBlocking) {
+  const fs::path fifo = test::scratch_dir() / "pipe.off";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_invalid(fifo, "not a regular file");
 }
 
 TEST(ReadMesh, EmptyAndWhitespaceFiles) {

@@ -24,6 +24,7 @@
 #include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
+#include <cosk/mesh/validate_mesh_mapped.h>
 
 #include <cosk/skeleton/collapse_to_graph.h>
 #include <cosk/skeleton/extract_skeleton_contraction.h>
