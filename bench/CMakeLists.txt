@@ -43,3 +43,6 @@ cosk_add_bench(bench_segment segment_bench.cpp)
 
 # The whole pipeline: sequential reference vs flow graph, 1..N threads, 4..64 shapes.
 cosk_add_bench(bench_pipeline pipeline_bench.cpp)
+
+# Report: the rasteriser, PNG encoding and the 2-D embedding, at 1 and 2 threads.
+cosk_add_bench(bench_report report_bench.cpp)
