@@ -188,6 +188,8 @@ if(TARGET cosk_cli)
                        PROPERTIES TIMEOUT 900 LABELS cli_run)
   set_tests_properties(CliRun.BadMembersAreReportedAndLeaveTheGoodOnesUnchanged PROPERTIES LABELS "cli_run;cli_run_bad")
   set_tests_properties(CliInfo.GoodFilesExitZero CliInfo.BadFilesExitThree PROPERTIES LABELS cli_info)
+endif()
+
 # report
 cosk_add_test(test_report
   report/render_mesh_test.cpp
