@@ -4,6 +4,7 @@
 #include <cosk/family/compute_affinities.h>
 #include <cosk/family/kmeans.h>
 
+#include <algorithm>
 #include <string>
 
 namespace cosk {
@@ -34,8 +35,20 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     for (Eigen::Index e = 0; e < h.H.rows(); ++e)
       if (!h.empty[static_cast<size_t>(e)]) rows.row(r++) = h.H.row(e);
 
-  const Affinities A = compute_affinities(
-      rows, {.dense_max_rows = params.dense_max_rows, .neighbours = params.neighbours});
+  if (std::none_of(params.use_descriptor.begin(), params.use_descriptor.end(),
+                   [](bool u) { return u; }))
+    throw InvalidInput("cluster_family: every descriptor is left out");
+  Affinities A = compute_affinities(rows, {.dense_max_rows = params.dense_max_rows,
+                                           .neighbours = params.neighbours,
+                                           .kernel = params.kernel});
+  for (int k = 0; k < descriptor_count; ++k) {
+    if (params.use_descriptor[static_cast<size_t>(k)]) continue;
+    if (A.is_sparse)
+      A.sparse[static_cast<size_t>(k)] =
+          Eigen::SparseMatrix<double, Eigen::RowMajor>(A.rows, A.rows);
+    else
+      A.dense[static_cast<size_t>(k)].setZero();
+  }
 
   FamilyClustering out;
   int C = params.parts;

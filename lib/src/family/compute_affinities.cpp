@@ -79,7 +79,12 @@ double mean_pairwise_l1(const CumulativeBlock& block) {
 // 1 / (2 sigma^2), or 0 when sigma = 0 (then every distance is 0 and the kernel is 1).
 double kernel_scale(double sigma) { return sigma > 1e-12 ? 1.0 / (2.0 * sigma * sigma) : 0.0; }
 
-Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale) {
+// The kernel's exponent argument for distance d (times the scale gives -log w).
+double kernel_power(double d, AffinityKernel kernel) {
+  return kernel == AffinityKernel::squared ? d * d : d;
+}
+
+Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, AffinityKernel kernel) {
   const int m = block.rows;
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
   // Column a (contiguous) gets w(b, a) for b < a, each entry computed once and independently
@@ -89,7 +94,9 @@ Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale) {
       const double* ca = block.row(a);
       double* col = W.col(a).data();
       for (int b = 0; b < a; ++b)
-        col[b] = std::exp(-detail::emd_from_cumulative(ca, block.row(b), block.bins) * scale);
+        col[b] = std::exp(
+            -kernel_power(detail::emd_from_cumulative(ca, block.row(b), block.bins), kernel) *
+            scale);
     }
   });
   W.triangularView<Eigen::StrictlyLower>() = W.transpose();
@@ -97,7 +104,8 @@ Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale) {
 }
 
 Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock& block,
-                                                          double scale, int neighbours) {
+                                                          double scale, int neighbours,
+                                                          AffinityKernel kernel) {
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<
       nanoflann::L1_Adaptor<double, CumulativeBlock, double, uint32_t>, CumulativeBlock, -1,
       uint32_t>;
@@ -131,10 +139,9 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock&
       const int b = static_cast<int>(nn[static_cast<size_t>(a) * static_cast<size_t>(k) +
                                         static_cast<size_t>(i)]);
       if (b == a) continue;
-      const double w =
-          std::exp(-detail::emd_from_cumulative(block.row(std::min(a, b)),
-                                                block.row(std::max(a, b)), block.bins) *
-                   scale);
+      const double d = detail::emd_from_cumulative(block.row(std::min(a, b)),
+                                                   block.row(std::max(a, b)), block.bins);
+      const double w = std::exp(-kernel_power(d, kernel) * scale);
       triplets.emplace_back(a, b, w);
       triplets.emplace_back(b, a, w);
     }
@@ -173,9 +180,9 @@ Affinities compute_affinities(const Eigen::MatrixXd& histograms, const AffinityP
     out.sigma[k] = mean_pairwise_l1(block);
     const double scale = kernel_scale(out.sigma[k]);
     if (out.is_sparse)
-      out.sparse[k] = knn_affinity(block, scale, params.neighbours);
+      out.sparse[k] = knn_affinity(block, scale, params.neighbours, params.kernel);
     else
-      out.dense[k] = dense_affinity(block, scale);
+      out.dense[k] = dense_affinity(block, scale, params.kernel);
   }
   return out;
 }

@@ -3,6 +3,9 @@
 /// The family-wide barrier: consistent part labels for every skeleton edge of every shape.
 
 #include <cosk/core/types.h>
+#include <cosk/family/compute_affinities.h>
+
+#include <array>
 
 #include <cstdint>
 #include <vector>
@@ -18,6 +21,10 @@ struct ClusterParams {
   std::uint64_t seed = 1;    ///< seed of k-means
   int dense_max_rows = 3000; ///< edges up to which affinities are dense; above, kNN-sparse
   int neighbours = 40;       ///< k of the kNN-sparsified affinities
+  AffinityKernel kernel = AffinityKernel::squared;  ///< EMD -> affinity kernel (see its doc)
+  /// descriptors whose affinity takes part (SDF, CF, SC, AGD, GB); a left-out W_k is zero and
+  /// AASC gives it no weight (for ablations); at least one must be on
+  std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):

@@ -10,10 +10,22 @@
 
 namespace cosk {
 
+/// The Gaussian kernel that turns an EMD d into an affinity (sigma = mean d, see below).
+enum class AffinityKernel {
+  /// exp(-d^2 / (2 sigma^2)): scale-free (W is unchanged when every d is multiplied by a
+  /// constant). The default: measured better than `paper_linear` on Plier and synthetic
+  /// families (bench/ACCURACY.md), because the EMDs are ~0.05 and `paper_linear` then makes
+  /// W nearly the identity.
+  squared,
+  /// exp(-d / (2 sigma^2)): Eq. 1 of the paper as written. Depends on the units of d.
+  paper_linear,
+};
+
 /// Parameters of `compute_affinities`.
 struct AffinityParams {
   int dense_max_rows = 3000;  ///< rows (edges) up to which W_k is stored dense; above, kNN-sparse
   int neighbours = 40;        ///< k of the kNN sparsification (neighbours per row, before union)
+  AffinityKernel kernel = AffinityKernel::squared;  ///< d -> affinity (unitless)
 };
 
 /// The five affinity matrices W_1..W_5 of a family, one row/column per (non-empty) edge, in
@@ -27,10 +39,11 @@ struct Affinities {
   std::array<double, descriptor_count> sigma{};  ///< mean EMD over all pairs a != b, per descriptor
 };
 
-/// W_k(a,b) = exp(-d_k(a,b) / (2 sigma_k^2)) with d_k the 1-D EMD of the k-th descriptor
+/// W_k(a,b) = exp(-d_k(a,b)^2 / (2 sigma_k^2)) (default `AffinityKernel::squared`; or
+/// exp(-d_k(a,b) / (2 sigma_k^2)), Eq. 1 as written, with `paper_linear`) with d_k the 1-D EMD of the k-th descriptor
 /// histograms of edges a and b (L1 distance of the cumulative histograms times the bin width
 /// 1/bins, so d in [0, 1]) and sigma_k the mean of d_k over all pairs a != b (Eq. 1 of
-/// Xu et al., "Co-skeletons", as written; when sigma_k = 0 every d_k is 0 and W_k = 1 off the
+/// Xu et al., "Co-skeletons"; when sigma_k = 0 every d_k is 0 and W_k = 1 off the
 /// diagonal). sigma_k is computed exactly in O(m log m) per histogram bin by sorting, also when
 /// the matrices are sparsified. The diagonal is 0 (no self-affinity, as in normalised spectral
 /// clustering).

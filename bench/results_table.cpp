@@ -1,0 +1,373 @@
+// cosk_results: co-segmentation accuracy per category beside the paper's Table 1, and ablations.
+//
+//   cosk_results [--data DIR] [--work DIR] [--families a,b,...] [--max-shapes N]
+//                [--method mcf|contraction] [--ablation] [--synth-count N]
+//
+// Families: plier (PSB Plier + labelled-PSB labels, C = 3), quadruped (synthetic, C = 5),
+// humanoid (synthetic, C = 4), chairs (COSEG partial chairs, consistent gt, C = #gt labels),
+// and PSB proxies FourLeg Human Ant Octopus Teddy Glasses Airplane Chair Table Hand Fish Bird
+// Armadillo (per-shape best-matching accuracy against the first human segmentation and Rand
+// index against all of them, C = the median segment count of the first human segmentations).
+// Per-shape stages (skeleton, descriptors) run once per family; clustering, pruning and the
+// graph cut run once per variant, so an ablation costs little more than one run.
+// A measurement tool, not a timing benchmark: it prints tables on stdout.
+
+#include <cosk/cosk.h>
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace cosk;
+
+struct Shape {
+  std::string name;
+  Mesh mesh;
+  Eigen::VectorXd area;
+  Skeleton skeleton;
+  FaceDescriptors descriptors;
+  Eigen::VectorXi truth;                // consistent truth on validated faces (-1 unlabelled)
+  std::vector<Eigen::VectorXi> humans;  // PSB human segmentations on validated faces
+};
+
+struct Family {
+  std::string name;
+  double paper = -1.0;  // Table 1 accuracy (percent), -1 unknown
+  int parts = 0;
+  bool consistent = true;  // truth labels are consistent across the family
+  std::vector<Shape> shapes;
+  std::vector<std::string> failures;
+};
+
+struct Scores {
+  double family = 0.0;        // Eq. 8, one matching (consistent truth) or mean per-shape best
+  double before_cut = 0.0;    // same, with faces labelled by their skeleton edge's label
+  double baseline = 0.0;      // all faces one label
+  double rand_index = -1.0;   // 1 - RI against the human segmentations (proxy), -1 n/a
+  std::array<double, descriptor_count> alpha{};
+};
+
+const std::map<std::string, double> paper_table = {
+    {"Plier", 80.9},   {"FourLeg", 92.1}, {"Human", 83.2},  {"Glasses", 95.8},
+    {"Airplane", 80.2}, {"Ant", 88.1},    {"Chair", 93.8},  {"Octopus", 92.4},
+    {"Table", 98.6},   {"Teddy", 89.8},   {"Hand", 83.4},   {"Fish", 80.3},
+    {"Bird", 76.9},    {"Armadillo", 67.6}};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+Eigen::VectorXi to_validated(const Eigen::VectorXi& input_labels, const Eigen::VectorXi& map,
+                             int faces) {
+  Eigen::VectorXi out = Eigen::VectorXi::Constant(faces, -1);
+  for (Eigen::Index f = 0; f < map.size() && f < input_labels.size(); ++f)
+    if (map(f) >= 0) out(map(f)) = input_labels(f);
+  return out;
+}
+
+// Per-shape stages: validation, skeleton, feature transform, descriptors.
+bool prepare(Shape& shape, const Mesh& input, const PipelineParams& params, const PipelineSteps& steps,
+             Eigen::VectorXi& face_map, std::vector<std::string>& failures) {
+  try {
+    shape.mesh = steps.validate(input, shape.name);
+    face_map = input_face_map(input, shape.mesh);
+    shape.area = face_areas(shape.mesh);
+    shape.skeleton = steps.refine_skeleton(shape.mesh, steps.skeletonize(shape.mesh));
+    shape.descriptors.values.resize(shape.mesh.F.rows(), descriptor_count);
+    for (int k = 0; k < descriptor_count; ++k)
+      shape.descriptors.values.col(k) = steps.descriptors[static_cast<size_t>(k)](shape.mesh);
+    (void)params;
+    return true;
+  } catch (const std::exception& e) {
+    failures.push_back(shape.name + ": " + e.what());
+    return false;
+  }
+}
+
+Family load_synth(SynthFamily which, int count, const PipelineParams& params) {
+  const PipelineSteps steps = default_pipeline_steps(params);
+  Family fam;
+  fam.name = std::string(to_string(which));
+  const std::vector<SynthShape> members = synth_family({.family = which, .count = count, .seed = 7});
+  fam.parts = static_cast<int>(members.front().part_names.size());
+  for (const SynthShape& m : members) {
+    Shape s;
+    s.name = m.name;
+    Eigen::VectorXi map;
+    if (!prepare(s, m.mesh, params, steps, map, fam.failures)) continue;
+    s.truth = to_validated(m.face_label, map, static_cast<int>(s.mesh.F.rows()));
+    fam.shapes.push_back(std::move(s));
+  }
+  return fam;
+}
+
+void unpack(const fs::path& tarball, const fs::path& work) {
+  fs::create_directories(work);
+  const std::string cmd = "tar xzf '" + tarball.string() + "' -C '" + work.string() + "'";
+  if (std::system(cmd.c_str()) != 0) throw IoError(tarball.string() + ": could not unpack");
+}
+
+std::vector<fs::path> sorted_meshes(const fs::path& dir, int max_shapes) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".off") files.push_back(e.path());
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    const std::string sa = a.stem().string(), sb = b.stem().string();
+    return sa.size() != sb.size() ? sa.size() < sb.size() : sa < sb;
+  });
+  if (max_shapes > 0 && static_cast<int>(files.size()) > max_shapes) files.resize(max_shapes);
+  return files;
+}
+
+// PSB category: Plier with labelled-PSB labels (consistent), others with human segmentations.
+Family load_psb(const std::string& category, const fs::path& data, const fs::path& work,
+                int max_shapes, const PipelineParams& params) {
+  const PipelineSteps steps = default_pipeline_steps(params);
+  Family fam;
+  fam.name = category;
+  fam.paper = paper_table.count(category) ? paper_table.at(category) : -1.0;
+  const fs::path root = work / category;
+  if (!fs::exists(root / "off")) unpack(data / "psb" / (category + ".tar.gz"), work);
+  const fs::path labels_dir = data / "labels" / category;
+  fam.consistent = fs::exists(labels_dir);
+  std::vector<int> segment_counts;
+  for (const fs::path& file : sorted_meshes(root / "off", max_shapes)) {
+    Shape s;
+    s.name = file.stem().string();
+    try {
+      const Mesh input = read_mesh(file);
+      Eigen::VectorXi map;
+      if (!prepare(s, input, params, steps, map, fam.failures)) continue;
+      const int faces = static_cast<int>(s.mesh.F.rows());
+      const int input_faces = static_cast<int>(input.F.rows());
+      if (fam.consistent) {
+        const FaceLabels fl = read_face_labels(labels_dir / (s.name + "_labels.txt"),
+                                               {.face_count = input_faces});
+        s.truth = to_validated(fl.face_label, map, faces);
+      }
+      for (int k = 0;; ++k) {
+        const fs::path seg = root / "seg" / s.name / (s.name + "_" + std::to_string(k) + ".seg");
+        if (!fs::exists(seg)) break;
+        s.humans.push_back(
+            to_validated(read_segmentation(seg, {.expected_faces = input_faces}), map, faces));
+      }
+      if (!s.humans.empty()) {
+        std::vector<int> ids(s.humans[0].data(), s.humans[0].data() + s.humans[0].size());
+        std::sort(ids.begin(), ids.end());
+        segment_counts.push_back(
+            static_cast<int>(std::unique(ids.begin(), ids.end()) - ids.begin()));
+        if (!fam.consistent) s.truth = s.humans[0];
+      }
+      fam.shapes.push_back(std::move(s));
+    } catch (const std::exception& e) {
+      fam.failures.push_back(s.name + ": " + e.what());
+    }
+  }
+  if (category == "Plier") {
+    fam.parts = 3;
+  } else if (!segment_counts.empty()) {
+    std::sort(segment_counts.begin(), segment_counts.end());
+    fam.parts = std::clamp(segment_counts[segment_counts.size() / 2], 2, 8);
+  }
+  return fam;
+}
+
+Family load_coseg(const std::string& set, const fs::path& data, const fs::path& work,
+                  int max_shapes, const PipelineParams& params) {
+  const PipelineSteps steps = default_pipeline_steps(params);
+  Family fam;
+  fam.name = "coseg-" + set;
+  const fs::path root = work / set;
+  if (!fs::exists(root / "shapes")) unpack(data / "coseg" / "coseg-partial.tar.gz", work);
+  std::vector<int> all_labels;
+  for (const fs::path& file : sorted_meshes(root / "shapes", max_shapes)) {
+    Shape s;
+    s.name = file.stem().string();
+    const fs::path gt = root / "gt" / (s.name + ".seg");
+    if (!fs::exists(gt)) continue;
+    try {
+      const Mesh input = read_mesh(file);
+      Eigen::VectorXi map;
+      if (!prepare(s, input, params, steps, map, fam.failures)) continue;
+      const Eigen::VectorXi truth =
+          read_segmentation(gt, {.expected_faces = static_cast<long long>(input.F.rows())});
+      s.truth = to_validated(truth, map, static_cast<int>(s.mesh.F.rows()));
+      for (Eigen::Index f = 0; f < truth.size(); ++f) all_labels.push_back(truth(f));
+      fam.shapes.push_back(std::move(s));
+    } catch (const std::exception& e) {
+      fam.failures.push_back(s.name + ": " + e.what());
+    }
+  }
+  std::sort(all_labels.begin(), all_labels.end());
+  fam.parts = static_cast<int>(std::unique(all_labels.begin(), all_labels.end()) -
+                               all_labels.begin());
+  return fam;
+}
+
+// Clustering, pruning and graph cut of a prepared family under `params`; scores.
+Scores evaluate(const Family& fam, const PipelineParams& params) {
+  const PipelineSteps steps = default_pipeline_steps(params);
+  const size_t n = fam.shapes.size();
+  std::vector<EdgeHistograms> hist(n);
+  for (size_t i = 0; i < n; ++i)
+    hist[i] = steps.histograms(fam.shapes[i].mesh, fam.shapes[i].skeleton,
+                               fam.shapes[i].descriptors);
+  const FamilyClustering clustering = steps.cluster(hist);
+  std::vector<Eigen::VectorXi> cut(n), raw(n);
+  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+    const Shape& s = fam.shapes[i];
+    const Eigen::VectorXi semantic = steps.prune_semantic(s.skeleton, clustering.edge_labels[i]);
+    raw[i].resize(s.mesh.F.rows());
+    for (Eigen::Index f = 0; f < raw[i].size(); ++f)
+      raw[i](f) = std::max(0, semantic(s.skeleton.face_to_edge(f)));
+    const CoSkeleton co = steps.prune_skeleton(s.skeleton, semantic);
+    cut[i] = steps.cosegment(s.mesh, co, clustering.parts).face_label;
+  });
+  const auto score = [&](const std::vector<Eigen::VectorXi>& pred) {
+    std::vector<LabelledShape> ls(n);
+    for (size_t i = 0; i < n; ++i)
+      ls[i] = {.name = fam.shapes[i].name, .predicted = pred[i], .truth = fam.shapes[i].truth,
+               .face_area = fam.shapes[i].area};
+    const FamilyAccuracy acc = family_accuracy(ls);
+    return fam.consistent ? acc.accuracy : acc.mean_best_shape_accuracy;
+  };
+  Scores out;
+  out.family = score(cut);
+  out.before_cut = score(raw);
+  std::vector<Eigen::VectorXi> one(n);
+  for (size_t i = 0; i < n; ++i) one[i] = Eigen::VectorXi::Zero(fam.shapes[i].mesh.F.rows());
+  out.baseline = score(one);
+  out.alpha = clustering.alpha;
+  if (!fam.consistent) {
+    double ri = 0.0;
+    int counted = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (fam.shapes[i].humans.empty()) continue;
+      ri += benchmark_metrics(fam.shapes[i].mesh, cut[i], fam.shapes[i].humans).rand_index;
+      ++counted;
+    }
+    out.rand_index = counted > 0 ? ri / counted : -1.0;
+  }
+  return out;
+}
+
+void print_row(const std::string& family, const std::string& variant, const Family& fam,
+               const Scores& s) {
+  std::printf("%-12s %-26s %4zu %2d  %6.1f  %6.1f  %6.1f  ", family.c_str(), variant.c_str(),
+              fam.shapes.size(), fam.parts, 100.0 * s.family, 100.0 * s.before_cut,
+              100.0 * s.baseline);
+  if (fam.paper > 0) std::printf("%6.1f  ", fam.paper);
+  else std::printf("%6s  ", "-");
+  if (s.rand_index >= 0) std::printf("%6.3f  ", s.rand_index);
+  else std::printf("%6s  ", "-");
+  for (double a : s.alpha) std::printf(" %.3f", a);
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+// The variants of the ablation: name -> change of the default params.
+std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablation_variants() {
+  using P = PipelineParams;
+  std::vector<std::pair<std::string, std::function<void(P&)>>> v;
+  v.emplace_back("kernel=paper_linear",
+                 [](P& p) { p.cluster.kernel = AffinityKernel::paper_linear; });
+  v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });
+  for (int k = 0; k < descriptor_count; ++k)
+    v.emplace_back(std::string("without ") + descriptor_names[k],
+                   [k](P& p) { p.cluster.use_descriptor[static_cast<size_t>(k)] = false; });
+  for (int bins : {25, 100})
+    v.emplace_back("bins=" + std::to_string(bins), [bins](P& p) { p.histograms.bins = bins; });
+  for (double f : {0.0, 0.2})
+    v.emplace_back("semantic_prune=" + std::to_string(f).substr(0, 4),
+                   [f](P& p) { p.semantic_prune.fraction = f; });
+  for (double f : {0.5, 0.9})
+    v.emplace_back("skeleton_prune=" + std::to_string(f).substr(0, 4),
+                   [f](P& p) { p.skeleton_prune.fraction = f; });
+  for (double l : {0.5, 8.0})
+    v.emplace_back("smoothness=" + std::to_string(l).substr(0, 4),
+                   [l](P& p) { p.cosegment.smoothness = l; });
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fs::path data = std::getenv("COSK_SHARED_DATA") ? std::getenv("COSK_SHARED_DATA")
+                                                  : "/work/shared/data";
+  fs::path work = "/tmp/cosk_results";
+  std::vector<std::string> families = {"Plier", "quadruped", "humanoid", "chairs"};
+  int max_shapes = 0, synth_count = 6;
+  bool ablation = false;
+  PipelineParams base;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--data") data = next();
+    else if (a == "--work") work = next();
+    else if (a == "--families") families = split(next());
+    else if (a == "--max-shapes") max_shapes = std::stoi(next());
+    else if (a == "--synth-count") synth_count = std::stoi(next());
+    else if (a == "--ablation") ablation = true;
+    else if (a == "--method") base.method = next() == "contraction" ? SkeletonMethod::contraction
+                                                                     : SkeletonMethod::mcf;
+    else {
+      std::fprintf(stderr,
+                   "usage: cosk_results [--data DIR] [--work DIR] [--families a,b] "
+                   "[--max-shapes N] [--synth-count N] [--method mcf|contraction] [--ablation]\n");
+      return 2;
+    }
+  }
+  std::printf("%-12s %-26s %4s %2s  %6s  %6s  %6s  %6s  %6s   alpha (sdf cf sc agd gb)\n",
+              "family", "variant", "n", "C", "ours", "precut", "1-lab", "paper", "1-RI");
+  for (const std::string& name : families) {
+    try {
+      Family fam;
+      if (name == "quadruped" || name == "humanoid") {
+        fam = load_synth(*synth_family_from_string(name), synth_count, base);
+      } else if (name == "chairs") {
+        fam = load_coseg(name, data, work, max_shapes, base);
+      } else {
+        fam = load_psb(name, data, work, max_shapes, base);
+      }
+      for (const std::string& f : fam.failures) std::fprintf(stderr, "%s: %s\n", name.c_str(), f.c_str());
+      if (fam.shapes.size() < 2 || fam.parts < 1) {
+        std::fprintf(stderr, "%s: too few usable shapes\n", name.c_str());
+        continue;
+      }
+      PipelineParams p = base;
+      p.parts = fam.parts;
+      print_row(fam.name, fam.consistent ? "default" : "default (proxy)", fam, evaluate(fam, p));
+      if (!ablation) continue;
+      for (const auto& [variant, change] : ablation_variants()) {
+        PipelineParams q = p;
+        change(q);
+        print_row(fam.name, variant, fam, evaluate(fam, q));
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+    }
+  }
+  return 0;
+}
