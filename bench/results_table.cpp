@@ -147,6 +147,7 @@ Family load_psb(const std::string& category, const fs::path& data, const fs::pat
   const fs::path labels_dir = data / "labels" / category;
   fam.consistent = fs::exists(labels_dir);
   std::vector<int> segment_counts;
+  std::map<std::string, int> label_ids;  // label name -> family id (files list names in any order)
   for (const fs::path& file : sorted_meshes(root / "off", max_shapes)) {
     Shape s;
     s.name = file.stem().string();
@@ -159,7 +160,13 @@ Family load_psb(const std::string& category, const fs::path& data, const fs::pat
       if (fam.consistent) {
         const FaceLabels fl = read_face_labels(labels_dir / (s.name + "_labels.txt"),
                                                {.face_count = input_faces});
-        s.truth = to_validated(fl.face_label, map, faces);
+        Eigen::VectorXi ids = fl.face_label;
+        for (Eigen::Index f = 0; f < ids.size(); ++f) {
+          if (ids(f) < 0) continue;
+          const std::string& label = fl.names[static_cast<size_t>(ids(f))];
+          ids(f) = label_ids.emplace(label, static_cast<int>(label_ids.size())).first->second;
+        }
+        s.truth = to_validated(ids, map, faces);
       }
       for (int k = 0;; ++k) {
         const fs::path seg = root / "seg" / s.name / (s.name + "_" + std::to_string(k) + ".seg");
@@ -267,6 +274,98 @@ Scores evaluate(const Family& fam, const PipelineParams& params) {
   return out;
 }
 
+// What limits the family: the oracle (every edge labelled with the majority truth label of its
+// faces, then no clustering error) bounds skeleton + feature-transform quality; the per-
+// descriptor 1-NN accuracy (nearest edge of ANOTHER shape under that descriptor's EMD has the
+// same majority truth label, area-weighted by the edge's faces) says how much each descriptor
+// separates the parts across shapes.
+void diagnose(const Family& fam, const PipelineParams& params) {
+  const PipelineSteps steps = default_pipeline_steps(params);
+  const size_t n = fam.shapes.size();
+  std::vector<Eigen::VectorXi> oracle(n);
+  struct EdgeRow { int shape; int truth; double area; Eigen::RowVectorXd cdf; };
+  std::vector<EdgeRow> rows;
+  int truth_labels = 0;
+  for (size_t i = 0; i < n; ++i)
+    truth_labels = std::max(truth_labels, fam.shapes[i].truth.maxCoeff() + 1);
+  for (size_t i = 0; i < n; ++i) {
+    const Shape& s = fam.shapes[i];
+    const EdgeHistograms h = steps.histograms(s.mesh, s.skeleton, s.descriptors);
+    const Eigen::Index E = s.skeleton.edges.rows();
+    Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(E, truth_labels);
+    Eigen::VectorXd area = Eigen::VectorXd::Zero(E);
+    for (Eigen::Index f = 0; f < s.mesh.F.rows(); ++f) {
+      const int e = s.skeleton.face_to_edge(f);
+      area(e) += s.area(f);
+      if (s.truth(f) >= 0) votes(e, s.truth(f)) += s.area(f);
+    }
+    Eigen::VectorXi edge_truth(E);
+    for (Eigen::Index e = 0; e < E; ++e) votes.row(e).maxCoeff(&edge_truth(e));
+    oracle[i].resize(s.mesh.F.rows());
+    for (Eigen::Index f = 0; f < s.mesh.F.rows(); ++f)
+      oracle[i](f) = edge_truth(s.skeleton.face_to_edge(f));
+    for (Eigen::Index e = 0; e < E; ++e) {
+      if (h.empty[static_cast<size_t>(e)]) continue;
+      Eigen::RowVectorXd cdf(h.H.cols());
+      for (int k = 0; k < descriptor_count; ++k) {
+        double acc = 0.0;
+        for (int b = 0; b < h.bins; ++b) cdf(k * h.bins + b) = (acc += h.H(e, k * h.bins + b)) / h.bins;
+      }
+      rows.push_back({static_cast<int>(i), edge_truth(e), area(e), cdf});
+    }
+  }
+  std::vector<LabelledShape> ls(n);
+  for (size_t i = 0; i < n; ++i)
+    ls[i] = {.name = fam.shapes[i].name, .predicted = oracle[i], .truth = fam.shapes[i].truth,
+             .face_area = fam.shapes[i].area};
+  const FamilyAccuracy acc = family_accuracy(ls);
+  std::printf("%-12s oracle edge labels (skeleton + feature transform bound): %.1f\n",
+              fam.name.c_str(), 100.0 * (fam.consistent ? acc.accuracy : acc.mean_best_shape_accuracy));
+  {  // contingency of the default clustering: cluster x truth (area share) and shapes per cluster
+    std::vector<EdgeHistograms> hist(n);
+    for (size_t i = 0; i < n; ++i)
+      hist[i] = steps.histograms(fam.shapes[i].mesh, fam.shapes[i].skeleton, fam.shapes[i].descriptors);
+    const FamilyClustering cl = steps.cluster(hist);
+    Eigen::MatrixXd table = Eigen::MatrixXd::Zero(cl.parts, truth_labels);
+    Eigen::MatrixXi shapes_in = Eigen::MatrixXi::Zero(cl.parts, static_cast<int>(n));
+    for (size_t i = 0; i < n; ++i) {
+      const Shape& s = fam.shapes[i];
+      for (Eigen::Index f = 0; f < s.mesh.F.rows(); ++f) {
+        const int c = cl.edge_labels[i](s.skeleton.face_to_edge(f));
+        if (c < 0 || s.truth(f) < 0) continue;
+        table(c, s.truth(f)) += s.area(f) / s.area.sum() / static_cast<double>(n);
+        shapes_in(c, static_cast<int>(i)) = 1;
+      }
+    }
+    for (int c = 0; c < cl.parts; ++c) {
+      std::printf("%-12s cluster %d (in %d shapes):", fam.name.c_str(), c, shapes_in.row(c).sum());
+      for (int t = 0; t < truth_labels; ++t) std::printf(" %.3f", table(c, t));
+      std::printf("\n");
+    }
+  }
+  const int bins = static_cast<int>(rows.front().cdf.size() / descriptor_count);
+  for (int k = 0; k <= descriptor_count; ++k) {  // k == 5: sum of the five EMDs
+    std::vector<double> hit(rows.size(), 0.0);
+    tbb::parallel_for(size_t{0}, rows.size(), [&](size_t a) {
+      double best = 1e300;
+      int label = -1;
+      for (size_t b = 0; b < rows.size(); ++b) {
+        if (rows[b].shape == rows[a].shape) continue;
+        const double d = k < descriptor_count
+            ? (rows[a].cdf.segment(k * bins, bins) - rows[b].cdf.segment(k * bins, bins)).lpNorm<1>()
+            : (rows[a].cdf - rows[b].cdf).lpNorm<1>();
+        if (d < best) { best = d; label = rows[b].truth; }
+      }
+      hit[a] = label == rows[a].truth ? rows[a].area : 0.0;
+    });
+    double h = 0.0, t = 0.0;
+    for (size_t a = 0; a < rows.size(); ++a) { h += hit[a]; t += rows[a].area; }
+    std::printf("%-12s 1-NN across shapes, %-4s: %.1f\n", fam.name.c_str(),
+                k < descriptor_count ? descriptor_names[k] : "all", 100.0 * h / t);
+  }
+  std::fflush(stdout);
+}
+
 void print_row(const std::string& family, const std::string& variant, const Family& fam,
                const Scores& s) {
   std::printf("%-12s %-26s %4zu %2d  %6.1f  %6.1f  %6.1f  ", family.c_str(), variant.c_str(),
@@ -287,6 +386,12 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   std::vector<std::pair<std::string, std::function<void(P&)>>> v;
   v.emplace_back("kernel=paper_linear",
                  [](P& p) { p.cluster.kernel = AffinityKernel::paper_linear; });
+  v.emplace_back("kernel=squared", [](P& p) { p.cluster.kernel = AffinityKernel::squared; });
+  for (int k : {7, 15, 30})
+    v.emplace_back("kernel=local_scaling k=" + std::to_string(k), [k](P& p) {
+      p.cluster.kernel = AffinityKernel::local_scaling;
+      p.cluster.local_neighbour = k;
+    });
   v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });
   for (int k = 0; k < descriptor_count; ++k)
     v.emplace_back(std::string("without ") + descriptor_names[k],
@@ -313,7 +418,7 @@ int main(int argc, char** argv) {
   fs::path work = "/tmp/cosk_results";
   std::vector<std::string> families = {"Plier", "quadruped", "humanoid", "chairs"};
   int max_shapes = 0, synth_count = 6;
-  bool ablation = false;
+  bool ablation = false, diagnostics = false, only_kernels = false;
   PipelineParams base;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -330,12 +435,19 @@ int main(int argc, char** argv) {
     else if (a == "--max-shapes") max_shapes = std::stoi(next());
     else if (a == "--synth-count") synth_count = std::stoi(next());
     else if (a == "--ablation") ablation = true;
+    else if (a == "--diagnose") diagnostics = true;
+    else if (a == "--kernel") {
+      const std::string k = next();
+      base.cluster.kernel = k == "paper_linear" ? AffinityKernel::paper_linear
+                            : k == "local_scaling" ? AffinityKernel::local_scaling
+                                                   : AffinityKernel::squared;
+    } else if (a == "--only-kernels") only_kernels = true;
     else if (a == "--method") base.method = next() == "contraction" ? SkeletonMethod::contraction
                                                                      : SkeletonMethod::mcf;
     else {
       std::fprintf(stderr,
                    "usage: cosk_results [--data DIR] [--work DIR] [--families a,b] "
-                   "[--max-shapes N] [--synth-count N] [--method mcf|contraction] [--ablation]\n");
+                   "[--max-shapes N] [--synth-count N] [--method mcf|contraction] [--ablation] [--diagnose]\n");
       return 2;
     }
   }
@@ -358,9 +470,11 @@ int main(int argc, char** argv) {
       }
       PipelineParams p = base;
       p.parts = fam.parts;
+      if (diagnostics) diagnose(fam, p);
       print_row(fam.name, fam.consistent ? "default" : "default (proxy)", fam, evaluate(fam, p));
       if (!ablation) continue;
       for (const auto& [variant, change] : ablation_variants()) {
+        if (only_kernels && variant.rfind("kernel", 0) != 0) continue;
         PipelineParams q = p;
         change(q);
         print_row(fam.name, variant, fam, evaluate(fam, q));

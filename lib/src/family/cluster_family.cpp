@@ -40,7 +40,8 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     throw InvalidInput("cluster_family: every descriptor is left out");
   Affinities A = compute_affinities(rows, {.dense_max_rows = params.dense_max_rows,
                                            .neighbours = params.neighbours,
-                                           .kernel = params.kernel});
+                                           .kernel = params.kernel,
+                                           .local_neighbour = params.local_neighbour});
   for (int k = 0; k < descriptor_count; ++k) {
     if (params.use_descriptor[static_cast<size_t>(k)]) continue;
     if (A.is_sparse)

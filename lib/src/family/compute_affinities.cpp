@@ -41,8 +41,9 @@ void check_input(const Eigen::MatrixXd& H, const AffinityParams& params) {
   if (H.cols() == 0 || H.cols() % descriptor_count != 0)
     throw InvalidInput("compute_affinities: " + std::to_string(H.cols()) +
                        " histogram columns is not a positive multiple of 5");
-  if (params.dense_max_rows < 0 || params.neighbours < 1)
-    throw InvalidInput("compute_affinities: dense_max_rows must be >= 0 and neighbours >= 1");
+  if (params.dense_max_rows < 0 || params.neighbours < 1 || params.local_neighbour < 1)
+    throw InvalidInput("compute_affinities: dense_max_rows must be >= 0, neighbours and "
+                       "local_neighbour >= 1");
   const Eigen::Index bins = H.cols() / descriptor_count;
   for (Eigen::Index r = 0; r < H.rows(); ++r) {
     for (int k = 0; k < descriptor_count; ++k) {
@@ -79,33 +80,65 @@ double mean_pairwise_l1(const CumulativeBlock& block) {
 // 1 / (2 sigma^2), or 0 when sigma = 0 (then every distance is 0 and the kernel is 1).
 double kernel_scale(double sigma) { return sigma > 1e-12 ? 1.0 / (2.0 * sigma * sigma) : 0.0; }
 
+// exp(-d^2 / (sa sb)); rows whose sigma is 0 (duplicates) count as infinitely close to equals.
+double local_scaling_weight(double d, double sa, double sb) {
+  const double denom = sa * sb;
+  if (denom > 1e-300) return std::exp(-d * d / denom);
+  return d > 0.0 ? 0.0 : 1.0;
+}
+
 // The kernel's exponent argument for distance d (times the scale gives -log w).
 double kernel_power(double d, AffinityKernel kernel) {
   return kernel == AffinityKernel::squared ? d * d : d;
 }
 
-Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, AffinityKernel kernel) {
+Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, AffinityKernel kernel,
+                               int local_neighbour) {
   const int m = block.rows;
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
-  // Column a (contiguous) gets w(b, a) for b < a, each entry computed once and independently
+  // Column a (contiguous) gets d(b, a) for b < a, each entry computed once and independently
   // of the thread count; the lower triangle is then mirrored, so W is exactly symmetric.
   tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a) {
       const double* ca = block.row(a);
       double* col = W.col(a).data();
-      for (int b = 0; b < a; ++b)
-        col[b] = std::exp(
-            -kernel_power(detail::emd_from_cumulative(ca, block.row(b), block.bins), kernel) *
-            scale);
+      for (int b = 0; b < a; ++b) col[b] = detail::emd_from_cumulative(ca, block.row(b), block.bins);
     }
   });
   W.triangularView<Eigen::StrictlyLower>() = W.transpose();
+  if (kernel == AffinityKernel::local_scaling) {
+    // sigma_a: distance to the local_neighbour-th nearest other row (column a, diagonal skipped)
+    const int k = std::min(local_neighbour, m - 1);
+    Eigen::VectorXd local(m);
+    tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+      std::vector<double> d(static_cast<size_t>(m) - 1);
+      for (int a = range.begin(); a < range.end(); ++a) {
+        size_t j = 0;
+        for (int b = 0; b < m; ++b)
+          if (b != a) d[j++] = W(b, a);
+        std::nth_element(d.begin(), d.begin() + (k - 1), d.end());
+        local(a) = d[static_cast<size_t>(k - 1)];
+      }
+    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+      for (int a = range.begin(); a < range.end(); ++a)
+        for (int b = 0; b < m; ++b)
+          W(b, a) = b == a ? 0.0 : local_scaling_weight(W(b, a), local(a), local(b));
+    });
+    return W;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+    for (int a = range.begin(); a < range.end(); ++a)
+      for (int b = 0; b < m; ++b)
+        W(b, a) = b == a ? 0.0 : std::exp(-kernel_power(W(b, a), kernel) * scale);
+  });
   return W;
 }
 
 Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock& block,
                                                           double scale, int neighbours,
-                                                          AffinityKernel kernel) {
+                                                          AffinityKernel kernel,
+                                                          int local_neighbour) {
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<
       nanoflann::L1_Adaptor<double, CumulativeBlock, double, uint32_t>, CumulativeBlock, -1,
       uint32_t>;
@@ -114,6 +147,8 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock&
   const Tree tree(block.bins, block, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   // neighbour lists per row, filled independently per row
   std::vector<uint32_t> nn(static_cast<size_t>(m) * static_cast<size_t>(k));
+  std::vector<double> local(static_cast<size_t>(m), 0.0);  // local_scaling sigma per row
+  const int kl = std::min(local_neighbour, k);
   tbb::parallel_for(tbb::blocked_range<int>(0, m), [&](const tbb::blocked_range<int>& range) {
     std::vector<uint32_t> idx(static_cast<size_t>(k) + 1);
     std::vector<double> dist(static_cast<size_t>(k) + 1);
@@ -123,6 +158,7 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock&
       int written = 0;
       for (size_t i = 0; i < found && written < k; ++i) {
         if (static_cast<int>(idx[i]) == a) continue;
+        if (written == kl - 1) local[static_cast<size_t>(a)] = dist[i];
         nn[static_cast<size_t>(a) * static_cast<size_t>(k) + static_cast<size_t>(written++)] =
             idx[i];
       }
@@ -141,7 +177,10 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock&
       if (b == a) continue;
       const double d = detail::emd_from_cumulative(block.row(std::min(a, b)),
                                                    block.row(std::max(a, b)), block.bins);
-      const double w = std::exp(-kernel_power(d, kernel) * scale);
+      const double w = kernel == AffinityKernel::local_scaling
+                           ? local_scaling_weight(d, local[static_cast<size_t>(a)],
+                                                  local[static_cast<size_t>(b)])
+                           : std::exp(-kernel_power(d, kernel) * scale);
       triplets.emplace_back(a, b, w);
       triplets.emplace_back(b, a, w);
     }
@@ -180,9 +219,10 @@ Affinities compute_affinities(const Eigen::MatrixXd& histograms, const AffinityP
     out.sigma[k] = mean_pairwise_l1(block);
     const double scale = kernel_scale(out.sigma[k]);
     if (out.is_sparse)
-      out.sparse[k] = knn_affinity(block, scale, params.neighbours, params.kernel);
+      out.sparse[k] =
+          knn_affinity(block, scale, params.neighbours, params.kernel, params.local_neighbour);
     else
-      out.dense[k] = dense_affinity(block, scale, params.kernel);
+      out.dense[k] = dense_affinity(block, scale, params.kernel, params.local_neighbour);
   }
   return out;
 }

@@ -22,6 +22,7 @@ struct ClusterParams {
   int dense_max_rows = 3000; ///< edges up to which affinities are dense; above, kNN-sparse
   int neighbours = 40;       ///< k of the kNN-sparsified affinities
   AffinityKernel kernel = AffinityKernel::squared;  ///< EMD -> affinity kernel (see its doc)
+  int local_neighbour = 7;   ///< neighbour that sets sigma of the local_scaling kernel (count)
   /// descriptors whose affinity takes part (SDF, CF, SC, AGD, GB); a left-out W_k is zero and
   /// AASC gives it no weight (for ablations); at least one must be on
   std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};

@@ -19,6 +19,10 @@ enum class AffinityKernel {
   squared,
   /// exp(-d / (2 sigma^2)): Eq. 1 of the paper as written. Depends on the units of d.
   paper_linear,
+  /// exp(-d^2 / (sigma_a sigma_b)), sigma_a = d from a to its `local_neighbour`-th nearest
+  /// edge (Zelnik-Manor & Perona, "Self-tuning spectral clustering", NIPS 2004): scale-free
+  /// and adapted to the local density, so parts with many similar edges do not swallow others.
+  local_scaling,
 };
 
 /// Parameters of `compute_affinities`.
@@ -26,6 +30,7 @@ struct AffinityParams {
   int dense_max_rows = 3000;  ///< rows (edges) up to which W_k is stored dense; above, kNN-sparse
   int neighbours = 40;        ///< k of the kNN sparsification (neighbours per row, before union)
   AffinityKernel kernel = AffinityKernel::squared;  ///< d -> affinity (unitless)
+  int local_neighbour = 7;  ///< which neighbour sets sigma_a for `local_scaling` (count)
 };
 
 /// The five affinity matrices W_1..W_5 of a family, one row/column per (non-empty) edge, in
