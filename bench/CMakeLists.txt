@@ -40,3 +40,8 @@ add_executable(skeleton_quality skeleton_quality.cpp)
 target_link_libraries(skeleton_quality PRIVATE cosk::cosk cosk_warnings)
 set_target_properties(skeleton_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 cosk_add_bench(bench_segment segment_bench.cpp)
+
+# Co-segmentation accuracy per category beside the paper's Table 1, ablations (bench/ACCURACY.md).
+add_executable(cosk_results results_table.cpp)
+target_link_libraries(cosk_results PRIVATE cosk::cosk cosk_warnings)
+set_target_properties(cosk_results PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

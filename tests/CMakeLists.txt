@@ -140,6 +140,11 @@ cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )
 
+# accuracy of the whole pipeline on labelled families
+cosk_add_test(test_accuracy
+  accuracy/family_accuracy_test.cpp
+)
+
 # install: a consumer project configured against an install prefix
 # Needs every installed target built (run it after a full build, as ctest normally is).
 add_test(NAME Install.FindPackageConsumer

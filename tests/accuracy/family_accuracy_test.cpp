@@ -1,0 +1,130 @@
+// Co-segmentation accuracy of the whole pipeline on labelled families (issue 6 "Done when").
+// Synthetic quadrupeds and humanoids (generator labels) and Princeton Plier (labelled-PSB labels).
+// The paper-level goals (>= 0.95 synthetic, >= 0.809 Plier) are NOT yet met (see
+// bench/ACCURACY.md); they stay here as DISABLED_ tests (run them with
+// --gtest_also_run_disabled_tests) while the live tests guard what holds today.
+
+#include "support/test_data.h"
+
+#include <cosk/cosk.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace cosk;
+
+struct Scored {
+  double accuracy = 0.0;  // Eq. 8, one matching for the family
+  double baseline = 0.0;  // every face one label
+};
+
+// Runs the pipeline on `files` and scores its labels.seg-order labels against `truth` (input
+// face order, family-consistent ids).
+Scored run_and_score(const std::vector<fs::path>& files, const std::vector<Eigen::VectorXi>& truth,
+                     int parts, const PipelineParams& base = {}) {
+  PipelineParams params = base;
+  params.parts = parts;
+  params.seed = 1;
+  const FamilyResult result = run_family_sequential(files, params);
+  EXPECT_TRUE(result.failures.empty());
+  std::vector<LabelledShape> predicted, one_label;
+  for (const ShapeOutcome& shape : result.shapes) {
+    size_t i = 0;
+    while (i < files.size() && files[i].stem().string() != shape.name) ++i;
+    EXPECT_LT(i, files.size());
+    const Mesh input = read_mesh(files[i]);
+    Eigen::VectorXi labels(shape.input_face.size());
+    for (Eigen::Index f = 0; f < labels.size(); ++f)
+      labels(f) = shape.segmentation->face_label(shape.input_face(f));
+    const Eigen::VectorXd area = face_areas(input);
+    predicted.push_back({.name = shape.name, .predicted = labels, .truth = truth[i], .face_area = area});
+    one_label.push_back({.name = shape.name,
+                         .predicted = Eigen::VectorXi::Zero(labels.size()),
+                         .truth = truth[i],
+                         .face_area = area});
+  }
+  return {family_accuracy(predicted).accuracy, family_accuracy(one_label).accuracy};
+}
+
+Scored synthetic(SynthFamily which, int count) {
+  const fs::path dir = cosk::test::scratch_dir();
+  std::vector<fs::path> files;
+  std::vector<Eigen::VectorXi> truth;
+  for (const SynthShape& s : synth_family({.family = which, .count = count, .seed = 3})) {
+    files.push_back(dir / (s.name + ".off"));
+    write_off(files.back(), s.mesh);
+    truth.push_back(s.face_label);
+  }
+  return run_and_score(files, truth, static_cast<int>(synth_part_names(which).size()));
+}
+
+struct PlierData {
+  std::vector<fs::path> files;
+  std::vector<Eigen::VectorXi> truth;
+};
+
+std::optional<PlierData> plier(int count) {
+  std::vector<int> ids;
+  for (int id = 201; id < 201 + count; ++id) ids.push_back(id);
+  const auto meshes = cosk::test::psb_meshes("Plier", ids);
+  const auto data = cosk::test::shared_data_dir();
+  if (!meshes || !data || !fs::exists(*data / "labels" / "Plier")) return std::nullopt;
+  PlierData out;
+  std::map<std::string, int> names;  // label name -> family id: files list names in any order
+  for (const fs::path& file : *meshes) {
+    const int faces = static_cast<int>(read_mesh(file).F.rows());
+    const FaceLabels fl = read_face_labels(
+        *data / "labels" / "Plier" / (file.stem().string() + "_labels.txt"), {.face_count = faces});
+    Eigen::VectorXi t = fl.face_label;
+    for (Eigen::Index f = 0; f < t.size(); ++f)
+      if (t(f) >= 0)
+        t(f) = names.emplace(fl.names[static_cast<size_t>(t(f))], static_cast<int>(names.size()))
+                   .first->second;
+    out.files.push_back(file);
+    out.truth.push_back(t);
+  }
+  return out;
+}
+
+TEST(FamilyAccuracy, SyntheticQuadrupedsBeatOneLabelBaseline) {
+  const Scored s = synthetic(SynthFamily::quadruped, 4);
+  EXPECT_GT(s.accuracy, s.baseline + 0.1) << "accuracy " << s.accuracy << ", baseline " << s.baseline;
+}
+
+TEST(FamilyAccuracy, SyntheticHumanoidsBeatOneLabelBaseline) {
+  const Scored s = synthetic(SynthFamily::humanoid, 4);
+  EXPECT_GT(s.accuracy, s.baseline + 0.1) << "accuracy " << s.accuracy << ", baseline " << s.baseline;
+}
+
+// Goal of issue 6, not met yet (quadrupeds ~0.66, humanoids ~0.55 on 6 shapes).
+TEST(FamilyAccuracy, DISABLED_SyntheticFamiliesReachNinetyFivePercent) {
+  EXPECT_GE(synthetic(SynthFamily::quadruped, 4).accuracy, 0.95);
+  EXPECT_GE(synthetic(SynthFamily::humanoid, 4).accuracy, 0.95);
+}
+
+// The scale-free kernel is the default because it beats Eq. 1 as written (see compute_affinities.h).
+TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
+  const auto data = plier(8);
+  COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
+  PipelineParams linear;
+  linear.cluster.kernel = AffinityKernel::paper_linear;
+  const Scored squared = run_and_score(data->files, data->truth, 3);
+  const Scored paper = run_and_score(data->files, data->truth, 3, linear);
+  EXPECT_GT(squared.accuracy, paper.accuracy);
+}
+
+// Goal of issue 6 (paper Table 1: 80.9 %), not met yet (0.46 on the 20 shapes).
+TEST(FamilyAccuracy, DISABLED_PlierReachesPaperAccuracy) {
+  const auto data = plier(20);
+  COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
+  EXPECT_GE(run_and_score(data->files, data->truth, 3).accuracy, 0.809);
+}
+
+}  // namespace
