@@ -1,7 +1,8 @@
 // cosk_results: co-segmentation accuracy per category beside the paper's Table 1, and ablations.
 //
 //   cosk_results [--data DIR] [--work DIR] [--families a,b,...] [--max-shapes N]
-//                [--method mcf|contraction] [--ablation] [--synth-count N]
+//                [--method mcf|contraction] [--kernel squared|paper_linear|local_scaling]
+//                [--ablation [--only PREFIX]] [--diagnose] [--synth-count N]
 //
 // Families: plier (PSB Plier + labelled-PSB labels, C = 3), quadruped (synthetic, C = 5),
 // humanoid (synthetic, C = 4), chairs (COSEG partial chairs, consistent gt, C = #gt labels),
@@ -396,6 +397,11 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (int k = 0; k < descriptor_count; ++k)
     v.emplace_back(std::string("without ") + descriptor_names[k],
                    [k](P& p) { p.cluster.use_descriptor[static_cast<size_t>(k)] = false; });
+  v.emplace_back("gb=lowest_along_axis",
+                 [](P& p) { p.descriptors.gb.mode = BaseMode::lowest_along_axis; });
+  v.emplace_back("sc=peak", [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::peak; });
+  v.emplace_back("sc=mean_cosine",
+                 [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::mean_cosine; });
   for (int bins : {25, 100})
     v.emplace_back("bins=" + std::to_string(bins), [bins](P& p) { p.histograms.bins = bins; });
   for (double f : {0.0, 0.2})
@@ -404,7 +410,7 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (double f : {0.5, 0.9})
     v.emplace_back("skeleton_prune=" + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.skeleton_prune.fraction = f; });
-  for (double l : {0.5, 8.0})
+  for (double l : {0.5, 4.0, 8.0, 16.0})
     v.emplace_back("smoothness=" + std::to_string(l).substr(0, 4),
                    [l](P& p) { p.cosegment.smoothness = l; });
   return v;
@@ -418,7 +424,8 @@ int main(int argc, char** argv) {
   fs::path work = "/tmp/cosk_results";
   std::vector<std::string> families = {"Plier", "quadruped", "humanoid", "chairs"};
   int max_shapes = 0, synth_count = 6;
-  bool ablation = false, diagnostics = false, only_kernels = false;
+  bool ablation = false, diagnostics = false;
+  std::string only;  // run only the ablation variants whose name starts with this
   PipelineParams base;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -441,13 +448,14 @@ int main(int argc, char** argv) {
       base.cluster.kernel = k == "paper_linear" ? AffinityKernel::paper_linear
                             : k == "local_scaling" ? AffinityKernel::local_scaling
                                                    : AffinityKernel::squared;
-    } else if (a == "--only-kernels") only_kernels = true;
+    } else if (a == "--only") only = next();
     else if (a == "--method") base.method = next() == "contraction" ? SkeletonMethod::contraction
                                                                      : SkeletonMethod::mcf;
     else {
       std::fprintf(stderr,
                    "usage: cosk_results [--data DIR] [--work DIR] [--families a,b] "
-                   "[--max-shapes N] [--synth-count N] [--method mcf|contraction] [--ablation] [--diagnose]\n");
+                   "[--max-shapes N] [--synth-count N] [--method mcf|contraction] [--kernel K] [--ablation [--only PREFIX]] "
+                   "[--diagnose]\n");
       return 2;
     }
   }
@@ -474,9 +482,19 @@ int main(int argc, char** argv) {
       print_row(fam.name, fam.consistent ? "default" : "default (proxy)", fam, evaluate(fam, p));
       if (!ablation) continue;
       for (const auto& [variant, change] : ablation_variants()) {
-        if (only_kernels && variant.rfind("kernel", 0) != 0) continue;
+        if (!only.empty() && variant.rfind(only, 0) != 0) continue;
         PipelineParams q = p;
         change(q);
+        if (variant.rfind("gb=", 0) == 0 || variant.rfind("sc=", 0) == 0) {
+          // a descriptor variant: recompute that descriptor of every shape
+          const Descriptor which = variant[0] == 'g' ? Descriptor::gb : Descriptor::sc;
+          Family changed = fam;
+          for (Shape& sh : changed.shapes)
+            sh.descriptors.values.col(static_cast<int>(which)) =
+                compute_descriptor(sh.mesh, which, q.descriptors);
+          print_row(fam.name, variant, changed, evaluate(changed, q));
+          continue;
+        }
         print_row(fam.name, variant, fam, evaluate(fam, q));
       }
     } catch (const std::exception& e) {
