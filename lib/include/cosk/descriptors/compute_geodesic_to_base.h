@@ -21,13 +21,16 @@ enum class BaseMode {
 
 /// Parameters of `compute_geodesic_to_base`.
 ///
-/// Default base: `geodesic_centre`, because Princeton shapes are not consistently upright and
-/// it keeps GB invariant to rigid motion. Measured (42 Princeton meshes, 3 per category, share of
-/// the per-face variance explained by the benchmark's first segmentation): geodesic_centre 0.43,
-/// lowest along y 0.67 (x 0.71, z 0.66): distance from one end separates parts better per shape,
-/// but only helps a family when the family is consistently oriented. Pending an accuracy ablation.
+/// Default base: `lowest_along_axis` (y up), chosen by the co-segmentation accuracy ablation
+/// (bench/ACCURACY.md, family-matched accuracy, geodesic_centre -> lowest along y): Plier
+/// 45.9 -> 70.1, COSEG chairs 41.4 -> 75.2, FourLeg (proxy) 54.4 -> 60.2, synthetic humanoids
+/// 55.8 -> 67.0, synthetic quadrupeds 64.3 -> 62.2. The geodesic-centre base makes GB nearly a
+/// copy of AGD. Per shape (42 Princeton meshes, 3 per category, share of the per-face variance
+/// explained by the benchmark's first segmentation): geodesic_centre 0.43, lowest along y 0.67
+/// (x 0.71, z 0.66). `geodesic_centre` stays available for families that are not consistently
+/// oriented (it keeps GB invariant to rigid motion).
 struct GeodesicToBaseParams {
-  BaseMode mode = BaseMode::geodesic_centre;  ///< default: orientation-free (see above)
+  BaseMode mode = BaseMode::lowest_along_axis;  ///< default: lowest along `axis` (see above)
   Vec3 axis = Vec3::UnitY();   ///< "up" direction for lowest_along_axis (unit-free, normalised)
   double base_fraction = 0.02;  ///< fraction of the axis extent / AGD range taken as base (0..1)
   int centre_sample_count = 32;  ///< FPS sources for the AGD that locates the geodesic centre
