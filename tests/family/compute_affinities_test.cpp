@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace cosk;
 
@@ -41,8 +43,55 @@ TEST(ComputeAffinities, DenseIsSymmetricWithZeroDiagonalAndKernelOfEmd) {
       for (int b = 0; b < W.rows(); ++b) {
         if (a == b) continue;
         const double d = brute_emd(H, a, b, k, 10);
-        EXPECT_NEAR(W(a, b), std::exp(-d / (2 * A.sigma[k] * A.sigma[k])), 1e-12);
+        EXPECT_NEAR(W(a, b), std::exp(-d * d / (2 * A.sigma[k] * A.sigma[k])), 1e-12);
       }
+  }
+}
+
+TEST(ComputeAffinities, PaperLinearKernelIsEquationOneAsWritten) {
+  const Eigen::MatrixXd H = small_rows(15);
+  const Affinities A = compute_affinities(H, {.kernel = AffinityKernel::paper_linear});
+  for (int k = 0; k < descriptor_count; ++k)
+    for (int a = 0; a < H.rows(); ++a)
+      for (int b = 0; b < H.rows(); ++b) {
+        if (a == b) continue;
+        const double d = brute_emd(H, a, b, k, 10);
+        EXPECT_NEAR(A.dense[k](a, b), std::exp(-d / (2 * A.sigma[k] * A.sigma[k])), 1e-12);
+      }
+}
+
+TEST(ComputeAffinities, LocalScalingUsesEachRowsKthNeighbourAndSparseMatchesDense) {
+  const Eigen::MatrixXd H = small_rows(60);
+  const AffinityParams p{.kernel = AffinityKernel::local_scaling, .local_neighbour = 5};
+  const Affinities dense = compute_affinities(H, p);
+  AffinityParams ps = p;
+  ps.dense_max_rows = 0;
+  ps.neighbours = 8;
+  const Affinities sparse = compute_affinities(H, ps);
+  const int m = static_cast<int>(H.rows());
+  for (int k = 0; k < descriptor_count; ++k) {
+    std::vector<double> local(m);
+    for (int a = 0; a < m; ++a) {
+      std::vector<double> d;
+      for (int b = 0; b < m; ++b)
+        if (b != a) d.push_back(brute_emd(H, a, b, k, 10));
+      std::sort(d.begin(), d.end());
+      local[a] = d[4];
+    }
+    const Eigen::MatrixXd& W = dense.dense[k];
+    EXPECT_EQ((W - W.transpose()).cwiseAbs().maxCoeff(), 0.0);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) {
+        if (a == b) continue;
+        const double d = brute_emd(H, a, b, k, 10);
+        const double expected = local[a] * local[b] > 0 ? std::exp(-d * d / (local[a] * local[b]))
+                                                        : (d > 0 ? 0.0 : 1.0);
+        EXPECT_NEAR(W(a, b), expected, 1e-12);
+      }
+    for (int a = 0; a < m; ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(sparse.sparse[k], a); it;
+           ++it)
+        EXPECT_NEAR(it.value(), W(a, it.col()), 1e-12);
   }
 }
 
