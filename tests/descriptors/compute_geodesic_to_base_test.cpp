@@ -37,7 +37,8 @@ TEST(ComputeGeodesicToBase, ZeroAtTheLowestTipAndLargestAtTheOther) {
 
 TEST(ComputeGeodesicToBase, GeodesicCentreBaseIsTheMiddleOfACapsule) {
   const Mesh capsule = make_capsule(1.0, 0.3, 0.05);
-  const Eigen::VectorXd gb = compute_geodesic_to_base(capsule);
+  const Eigen::VectorXd gb =
+      compute_geodesic_to_base(capsule, {.mode = BaseMode::geodesic_centre});
   const MatX3d c = face_centroids(capsule);
   Eigen::Index low = 0, high = 0;
   gb.minCoeff(&low);
@@ -49,18 +50,21 @@ TEST(ComputeGeodesicToBase, GeodesicCentreBaseIsTheMiddleOfACapsule) {
 
 TEST(ComputeGeodesicToBase, IdenticalAtOneAndTwoThreadsAndInvariantToRigidMotion) {
   const Mesh tripod = make_tripod(1.0, 0.22, 0.07);
+  // the orientation-free base (the default lowest_along_axis base moves with the "up" axis)
+  const GeodesicToBaseParams centre{.mode = BaseMode::geodesic_centre};
   Eigen::VectorXd one, two;
   {
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 1);
-    one = compute_geodesic_to_base(tripod);
+    one = compute_geodesic_to_base(tripod, centre);
   }
   {
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, 2);
-    two = compute_geodesic_to_base(tripod);
+    two = compute_geodesic_to_base(tripod, centre);
   }
   EXPECT_EQ(one, two);
   const test::Difference d = test::difference(
-      test::normalised(one), test::normalised(compute_geodesic_to_base(test::moved(tripod))));
+      test::normalised(one),
+      test::normalised(compute_geodesic_to_base(test::moved(tripod), centre)));
   EXPECT_LE(d.mean, 0.01);
   EXPECT_LE(d.p99, 0.05);
 }

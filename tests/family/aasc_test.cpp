@@ -21,8 +21,12 @@ Planted planted(int noise_descriptor, int dense_max_rows = 3000, double jitter =
   const test::PlantedFamily fam = test::make_planted_family(
       {.shapes = 8, .edges_per_shape = 40, .parts = 4, .jitter = jitter,
        .noise_descriptor = noise_descriptor});
+  // the planted histograms are well separated (EMDs ~0.3): Eq. 1's linear kernel separates them
+  // sharply, the wider default (squared) kernel is measured on real families instead
   p.A = compute_affinities(test::stacked_rows(fam, &p.truth),
-                           {.dense_max_rows = dense_max_rows, .neighbours = 30});
+                           {.dense_max_rows = dense_max_rows,
+                            .neighbours = 30,
+                            .kernel = AffinityKernel::paper_linear});
   return p;
 }
 

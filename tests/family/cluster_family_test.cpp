@@ -25,7 +25,9 @@ double family_purity(const FamilyClustering& fc, const test::PlantedFamily& fam,
 TEST(ClusterFamily, PlantedPartsAreRecoveredWithHighPurity) {
   const test::PlantedFamily fam = test::make_planted_family(
       {.shapes = 12, .edges_per_shape = 50, .parts = 4, .jitter = 0.04, .noise_descriptor = 1});
-  const FamilyClustering fc = cluster_family(fam.shapes, {.parts = 4});
+  // planted histograms are well separated: Eq. 1's linear kernel (see aasc_test.cpp)
+  const FamilyClustering fc =
+      cluster_family(fam.shapes, {.parts = 4, .kernel = AffinityKernel::paper_linear});
   EXPECT_EQ(fc.parts, 4);
   EXPECT_FALSE(fc.parts_suggested);
   ASSERT_EQ(fc.edge_labels.size(), fam.shapes.size());
@@ -56,7 +58,7 @@ TEST(ClusterFamily, EmptyEdgesAreLabelledMinusOne) {
 TEST(ClusterFamily, SuggestsThePlantedNumberOfPartsFromTheEigengap) {
   const test::PlantedFamily fam = test::make_planted_family(
       {.shapes = 8, .edges_per_shape = 50, .parts = 5});
-  const FamilyClustering fc = cluster_family(fam.shapes);
+  const FamilyClustering fc = cluster_family(fam.shapes, {.kernel = AffinityKernel::paper_linear});
   EXPECT_TRUE(fc.parts_suggested);
   EXPECT_EQ(fc.parts, 5);
   EXPECT_GE(family_purity(fc, fam, 5), 0.9);
@@ -95,9 +97,11 @@ TEST(ClusterFamily, RejectsInconsistentInput) {
 TEST(ClusterFamily, KnnSparsifiedAffinitiesRecoverThePartsToo) {
   const test::PlantedFamily fam = test::make_planted_family(
       {.shapes = 12, .edges_per_shape = 50, .parts = 4, .jitter = 0.04, .noise_descriptor = 1});
-  const FamilyClustering dense = cluster_family(fam.shapes, {.parts = 4});
-  const FamilyClustering sparse =
-      cluster_family(fam.shapes, {.parts = 4, .dense_max_rows = 0, .neighbours = 30});
+  const FamilyClustering dense =
+      cluster_family(fam.shapes, {.parts = 4, .kernel = AffinityKernel::paper_linear});
+  const FamilyClustering sparse = cluster_family(
+      fam.shapes,
+      {.parts = 4, .dense_max_rows = 0, .neighbours = 30, .kernel = AffinityKernel::paper_linear});
   EXPECT_GE(family_purity(sparse, fam, 4), 0.9);
   // both partitions agree up to renaming on almost every edge
   std::vector<int> a, b;
