@@ -103,7 +103,7 @@ TEST(FamilyAccuracy, SyntheticHumanoidsBeatOneLabelBaseline) {
   EXPECT_GT(s.accuracy, s.baseline + 0.1) << "accuracy " << s.accuracy << ", baseline " << s.baseline;
 }
 
-// Goal of issue 6, not met yet (quadrupeds ~0.66, humanoids ~0.55 on 6 shapes).
+// Goal of issue 6, not met yet (quadrupeds ~0.62, humanoids ~0.66 on 6 shapes).
 TEST(FamilyAccuracy, DISABLED_SyntheticFamiliesReachNinetyFivePercent) {
   EXPECT_GE(synthetic(SynthFamily::quadruped, 4).accuracy, 0.95);
   EXPECT_GE(synthetic(SynthFamily::humanoid, 4).accuracy, 0.95);
@@ -120,7 +120,7 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Goal of issue 6 (paper Table 1: 80.9 %), not met yet (0.46 on the 20 shapes).
+// Goal of issue 6 (paper Table 1: 80.9 %), not met yet (0.704 on the 20 shapes).
 TEST(FamilyAccuracy, DISABLED_PlierReachesPaperAccuracy) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
