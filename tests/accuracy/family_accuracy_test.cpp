@@ -120,6 +120,15 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
+// Regression guard for the whole pipeline on real data: measured 0.704 (one label 0.586).
+TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
+  const auto data = plier(20);
+  COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
+  const Scored s = run_and_score(data->files, data->truth, 3);
+  EXPECT_GE(s.accuracy, 0.65);
+  EXPECT_GT(s.accuracy, s.baseline + 0.05) << "baseline " << s.baseline;
+}
+
 // Goal of issue 6 (paper Table 1: 80.9 %), not met yet (0.704 on the 20 shapes).
 TEST(FamilyAccuracy, DISABLED_PlierReachesPaperAccuracy) {
   const auto data = plier(20);
