@@ -46,3 +46,7 @@ cosk_add_bench(bench_pipeline pipeline_bench.cpp)
 
 # Report: the rasteriser, PNG encoding and the 2-D embedding, at 1 and 2 threads.
 cosk_add_bench(bench_report report_bench.cpp)
+# Co-segmentation accuracy per category beside the paper's Table 1, ablations (bench/ACCURACY.md).
+add_executable(cosk_results results_table.cpp)
+target_link_libraries(cosk_results PRIVATE cosk::cosk cosk_warnings)
+set_target_properties(cosk_results PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -211,6 +211,10 @@ if(TARGET cosk_cli)
                    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_render)
   set_tests_properties(Report.RenderCommandLine PROPERTIES TIMEOUT 300)
 endif()
+# accuracy of the whole pipeline on labelled families
+cosk_add_test(test_accuracy
+  accuracy/family_accuracy_test.cpp
+)
 
 # install: a consumer project configured against an install prefix
 # Needs every installed target built (run it after a full build, as ctest normally is).
