@@ -67,7 +67,6 @@
 #include <cosk/report/render_mesh.h>
 #include <cosk/report/render_shape_images.h>
 #include <cosk/report/write_report.h>
-#include <cosk/skeleton/skeleton_stats.h>
 
 #include <cosk/pipeline/family_result.h>
 #include <cosk/pipeline/pipeline_params.h>
