@@ -236,7 +236,9 @@ Scores evaluate(const Family& fam, const PipelineParams& params) {
   for (size_t i = 0; i < n; ++i)
     hist[i] = steps.histograms(fam.shapes[i].mesh, fam.shapes[i].skeleton,
                                fam.shapes[i].descriptors);
-  const FamilyClustering clustering = steps.cluster(hist);
+  std::vector<std::string> names(n);
+  for (size_t i = 0; i < n; ++i) names[i] = fam.shapes[i].name;
+  const FamilyClustering clustering = steps.cluster(names, hist);
   std::vector<Eigen::VectorXi> cut(n), raw(n);
   tbb::parallel_for(size_t{0}, n, [&](size_t i) {
     const Shape& s = fam.shapes[i];
@@ -326,7 +328,9 @@ void diagnose(const Family& fam, const PipelineParams& params) {
     std::vector<EdgeHistograms> hist(n);
     for (size_t i = 0; i < n; ++i)
       hist[i] = steps.histograms(fam.shapes[i].mesh, fam.shapes[i].skeleton, fam.shapes[i].descriptors);
-    const FamilyClustering cl = steps.cluster(hist);
+    std::vector<std::string> names(n);
+    for (size_t i = 0; i < n; ++i) names[i] = fam.shapes[i].name;
+    const FamilyClustering cl = steps.cluster(names, hist);
     Eigen::MatrixXd table = Eigen::MatrixXd::Zero(cl.parts, truth_labels);
     Eigen::MatrixXi shapes_in = Eigen::MatrixXi::Zero(cl.parts, static_cast<int>(n));
     for (size_t i = 0; i < n; ++i) {
