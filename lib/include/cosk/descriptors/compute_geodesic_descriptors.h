@@ -17,7 +17,7 @@ namespace cosk {
 /// Parameters of `compute_geodesic_descriptors`.
 struct GeodesicDescriptorsParams {
   int sample_count = 128;      ///< FPS sources shared by AGD, the GB centre and SC (count)
-  BaseMode base_mode = BaseMode::geodesic_centre;  ///< see GeodesicToBaseParams::mode
+  BaseMode base_mode = BaseMode::lowest_along_axis;  ///< see GeodesicToBaseParams::mode (same default)
   Vec3 axis = Vec3::UnitY();    ///< "up" for BaseMode::lowest_along_axis (normalised)
   double base_fraction = 0.02;  ///< fraction of the axis extent / AGD range taken as base (0..1)
   int distance_bins = 5;        ///< SC log-distance bins (count)
