@@ -219,7 +219,7 @@ int run(const RunOptions& options) {
   const auto report_start = std::chrono::steady_clock::now();
   write_report(out / "report.html", result, images, params, report_params);
   const std::chrono::duration<double> report_took = std::chrono::steady_clock::now() - report_start;
-  std::cerr << "cosk run: report.html " << std::filesystem::file_size(out / "report.html") / 1024
+  std::cout << "cosk run: report.html " << std::filesystem::file_size(out / "report.html") / 1024
             << " KiB; renders " << render_seconds << " s (summed over shapes), page " << report_took.count()
             << " s\n";
   if (!options.trace.empty()) tracer.write(options.trace);

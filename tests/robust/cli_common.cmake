@@ -26,7 +26,7 @@ function(cosk_json_without_timings file var)
 endfunction()
 
 # Checks that folders A and B hold the same files (recursively) with byte-identical contents,
-# family.json compared without its `timings`. Restrict to file names matching ONLY when given.
+# family.json compared without its `timings`, report.html (which shows timings) skipped. Restrict to file names matching ONLY when given.
 function(cosk_compare_trees a b label)
   cmake_parse_arguments(arg "" "ONLY" "" ${ARGN})
   file(GLOB_RECURSE files_a RELATIVE "${a}" "${a}/*")
@@ -52,6 +52,9 @@ function(cosk_compare_trees a b label)
       continue()
     endif()
     get_filename_component(name "${f}" NAME)
+    if(name STREQUAL "report.html")
+      continue()  # shows the run's stage timings, like family.json's `timings`
+    endif()
     if(name STREQUAL "family.json")
       cosk_json_without_timings("${a}/${f}" ja)
       cosk_json_without_timings("${b}/${f}" jb)
