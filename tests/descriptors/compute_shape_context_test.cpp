@@ -95,8 +95,10 @@ TEST(ComputeShapeContext, InvariantToRigidMotionAndScaleOnPrincetonMeshes) {
   const auto paths = test::psb_meshes("Teddy", {167});
   COSK_SKIP_WITHOUT(paths, "Princeton Teddy");
   const Mesh mesh = test::read_off_for_test(paths->front());
-  const GeodesicDescriptors a = compute_geodesic_descriptors(mesh);
-  const GeodesicDescriptors b = compute_geodesic_descriptors(test::moved(mesh));
+  // The orientation-free base: an axis-based base (the default) moves with the rotation.
+  const GeodesicDescriptorsParams params{.base_mode = BaseMode::geodesic_centre};
+  const GeodesicDescriptors a = compute_geodesic_descriptors(mesh, params);
+  const GeodesicDescriptors b = compute_geodesic_descriptors(test::moved(mesh), params);
   for (const auto& [x, y] : {std::pair{&a.sc, &b.sc}, std::pair{&a.agd, &b.agd},
                              std::pair{&a.gb, &b.gb}}) {
     const test::Difference d = test::difference(test::normalised(*x), test::normalised(*y));
