@@ -40,7 +40,10 @@ target_compile_options(cosk_warnings INTERFACE
      -Wno-unused-parameter -Wno-maybe-uninitialized>)
 
 if(COSK_SANITIZE STREQUAL "address")
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # vptr is off: TBB's flow-graph tasks are allocated inside the uninstrumented libtbb and
+  # downcast in its headers, which UBSan's vptr check reports as a bad downcast (false positive).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 elseif(COSK_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
