@@ -1,5 +1,6 @@
 #include <cosk/graph/run_family_pipeline.h>
 
+#include <cosk/core/parallel_for.h>
 #include <cosk/graph/trace.h>
 #include <cosk/mesh/input_face_map.h>
 #include <cosk/pipeline/run_family_sequential.h>
@@ -24,6 +25,35 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// ThreadSanitizer's view of the graph (no-ops outside TSan builds; see cosk/core/parallel_for.h).
+// The uninstrumented TBB scheduler passes messages between threads, so TSan sees neither the
+// edge from one node body to the next nor the copies TBB makes of a message on the way. Two
+// annotations model them: every message type ends with a Handoff member, whose copy (the last
+// member copied) publishes the whole message; and every node body starts by acquiring what was
+// published and ends by publishing its own writes (handed_off). A race TSan reports inside a
+// node body is then one between bodies that really ran concurrently.
+const int handoff_edge = 0;  // only its address is used
+
+struct Handoff {
+  Handoff() = default;
+  Handoff(const Handoff&) noexcept { happens_before(&handoff_edge); }
+  Handoff& operator=(const Handoff&) noexcept {
+    happens_before(&handoff_edge);
+    return *this;
+  }
+};
+
+template <class Body>
+auto handed_off(Body body) {
+  return [body = std::move(body)](auto&&... args) -> decltype(auto) {
+    happens_after(&handoff_edge);
+    struct PublishOnExit {
+      ~PublishOnExit() { happens_before(&handoff_edge); }
+    } publish;
+    return body(std::forward<decltype(args)>(args)...);
+  };
+}
+
 // A shape travelling through the graph. Copies are cheap (shared pointers to immutable values);
 // each node returns a copy with one more result filled in.
 struct Token {
@@ -34,6 +64,7 @@ struct Token {
   std::shared_ptr<const ShapeFailure> failure;
   std::map<std::string, double> seconds;  // busy time per stage
   Clock::time_point start;
+  Handoff handoff;  // last: see Handoff
 };
 
 // One descriptor of one shape, joined back by key.
@@ -42,10 +73,12 @@ struct DescriptorToken {
   Shared<Eigen::VectorXd> values;
   std::shared_ptr<const ShapeFailure> failure;
   double seconds = 0.0;
+  Handoff handoff;  // last: see Handoff
 };
 
 struct Family {
   std::vector<Token> shapes;  // reached the barrier, name order
+  Handoff handoff;            // last: see Handoff
 };
 
 int key_of(const Token& t) { return t.index; }
@@ -139,7 +172,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
     // --- per shape, before the barrier -----------------------------------------------------
     int next = 0;
     std::set<std::string> names;
-    flow::input_node<Token> source(g, [&](oneapi::tbb::flow_control& control) {
+    flow::input_node<Token> source(g, handed_off([&](oneapi::tbb::flow_control& control) {
       if (next >= total || stage.cancelled()) {
         control.stop();
         return Token{};
@@ -152,14 +185,14 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
         stage(token, "read", [&] { throw duplicate_name_error(token.shape.path); });
       }
       return token;
-    });
+    }));
     flow::limiter_node<Token> front_limit(g, in_flight);
 
-    flow::function_node<Token, Token> read(g, flow::unlimited, [&](Token t) {
+    flow::function_node<Token, Token> read(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "read", [&] { t.raw = share(steps.read(t.shape.path)); });
       return t;
-    });
-    flow::function_node<Token, Token> validate(g, flow::unlimited, [&](Token t) {
+    }));
+    flow::function_node<Token, Token> validate(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "validate", [&] {
         t.shape.mesh = share(steps.validate(*t.raw, t.shape.path.filename().string()));
         t.shape.input_face = input_face_map(*t.raw, *t.shape.mesh);
@@ -168,25 +201,25 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       });
       t.raw.reset();
       return t;
-    });
-    flow::function_node<Token, Token> skeletonize(g, flow::unlimited, [&](Token t) {
+    }));
+    flow::function_node<Token, Token> skeletonize(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "skeleton", [&] { t.initial = share(steps.skeletonize(*t.shape.mesh)); });
       return t;
-    });
-    flow::function_node<Token, Token> refine(g, flow::unlimited, [&](Token t) {
+    }));
+    flow::function_node<Token, Token> refine(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "refine_skeleton", [&] {
         t.shape.skeleton = share(steps.refine_skeleton(*t.shape.mesh, *t.initial));
       });
       t.initial.reset();
       return t;
-    });
+    }));
     flow::broadcast_node<Token> fan_out(g);
 
     std::vector<std::unique_ptr<flow::function_node<Token, DescriptorToken>>> descriptor_nodes;
     for (int k = 0; k < descriptor_count; ++k) {
       const std::string name = descriptor_names[static_cast<size_t>(k)];
       descriptor_nodes.push_back(std::make_unique<flow::function_node<Token, DescriptorToken>>(
-          g, flow::unlimited, [&, k, name](Token t) {
+          g, flow::unlimited, handed_off([&, k, name](Token t) {
             DescriptorToken out{.index = t.index};
             stage(t, name, [&] {
               out.values = share(steps.descriptors[static_cast<size_t>(k)](*t.shape.mesh));
@@ -194,16 +227,16 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
             out.failure = t.failure;
             if (auto it = t.seconds.find(name); it != t.seconds.end()) out.seconds = it->second;
             return out;
-          }));
+          })));
     }
     using Joined = std::tuple<Token, DescriptorToken, DescriptorToken, DescriptorToken,
                               DescriptorToken, DescriptorToken>;
-    auto key_token = [](const Token& t) { return key_of(t); };
-    auto key_descriptor = [](const DescriptorToken& t) { return key_of(t); };
+    auto key_token = handed_off([](const Token& t) { return key_of(t); });
+    auto key_descriptor = handed_off([](const DescriptorToken& t) { return key_of(t); });
     flow::join_node<Joined, flow::key_matching<int>> join(g, key_token, key_descriptor, key_descriptor,
                                                           key_descriptor, key_descriptor, key_descriptor);
 
-    flow::function_node<Joined, Token> histograms(g, flow::unlimited, [&](const Joined& joined) {
+    flow::function_node<Joined, Token> histograms(g, flow::unlimited, handed_off([&](const Joined& joined) {
       Token t = std::get<0>(joined);
       const std::array<const DescriptorToken*, descriptor_count> parts = {
           &std::get<1>(joined), &std::get<2>(joined), &std::get<3>(joined), &std::get<4>(joined),
@@ -223,13 +256,13 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
         t.shape.histograms = share(steps.histograms(*t.shape.mesh, *t.shape.skeleton, *t.shape.descriptors));
       });
       return t;
-    });
+    }));
 
     // --- the barrier ----------------------------------------------------------------------------
     std::vector<std::optional<Token>> arrived(static_cast<size_t>(total));
     int arrivals = 0;
     using GatherNode = flow::multifunction_node<Token, std::tuple<Family, flow::continue_msg>>;
-    GatherNode gather(g, flow::serial, [&](Token t, GatherNode::output_ports_type& ports) {
+    GatherNode gather(g, flow::serial, handed_off([&](Token t, GatherNode::output_ports_type& ports) {
       std::unique_lock lock(bookkeeping);
       ++arrivals;
       ++progress.analysed;
@@ -254,9 +287,9 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
           if (slot) family.shapes.push_back(std::move(*slot));
         std::get<0>(ports).try_put(std::move(family));
       }
-    });
+    }));
 
-    flow::function_node<Family, Family> cluster(g, flow::serial, [&](Family family) {
+    flow::function_node<Family, Family> cluster(g, flow::serial, handed_off([&](Family family) {
       if (family.shapes.empty() || stage.cancelled()) return family;
       std::vector<std::string> names;
       std::vector<EdgeHistograms> all;
@@ -272,55 +305,55 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       for (size_t id = 0; id < family.shapes.size(); ++id)
         family.shapes[id].shape.cluster_labels = result.clustering.edge_labels[id];
       return family;
-    });
+    }));
 
     // --- per shape, after the barrier --------------------------------------------------------------
     using ScatterNode = flow::multifunction_node<Family, std::tuple<Token>>;
-    ScatterNode scatter(g, flow::serial, [&](Family family, ScatterNode::output_ports_type& ports) {
+    ScatterNode scatter(g, flow::serial, handed_off([&](Family family, ScatterNode::output_ports_type& ports) {
       for (Token& t : family.shapes) {
         t.start = Clock::now();
         if (family.shapes.size() && result.clustering.edge_labels.empty())
           t.failure = StageRunner::cancelled_failure(t.shape.path, "cluster");
         std::get<0>(ports).try_put(std::move(t));
       }
-    });
+    }));
     flow::queue_node<Token> back_queue(g);
     flow::limiter_node<Token> back_limit(g, in_flight);
-    flow::function_node<Token, Token> reload(g, flow::unlimited, [&](Token t) {
+    flow::function_node<Token, Token> reload(g, flow::unlimited, handed_off([&](Token t) {
       if (t.shape.mesh) return t;
       stage(t, "reload", [&] {
         t.shape.mesh = share(steps.validate(steps.read(t.shape.path), t.shape.path.filename().string()));
       }, false);
       return t;
-    });
-    flow::function_node<Token, Token> semantic(g, flow::unlimited, [&](Token t) {
+    }));
+    flow::function_node<Token, Token> semantic(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "prune_semantic", [&] {
         t.shape.semantic_labels = steps.prune_semantic(*t.shape.skeleton, t.shape.cluster_labels);
       }, false);
       return t;
-    });
-    flow::function_node<Token, Token> prune(g, flow::unlimited, [&](Token t) {
+    }));
+    flow::function_node<Token, Token> prune(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "prune_skeleton", [&] {
         t.shape.coskeleton = share(steps.prune_skeleton(*t.shape.skeleton, t.shape.semantic_labels));
       }, false);
       return t;
-    });
-    flow::function_node<Token, Token> segment(g, flow::unlimited, [&](Token t) {
+    }));
+    flow::function_node<Token, Token> segment(g, flow::unlimited, handed_off([&](Token t) {
       stage(t, "cosegment", [&] {
         t.shape.segmentation = share(steps.cosegment(*t.shape.mesh, *t.shape.coskeleton,
                                                      result.clustering.parts));
       }, false);
       return t;
-    });
+    }));
     std::vector<std::unique_ptr<flow::function_node<Token, Token>>> extra_nodes;
     for (const ExtraStage& extra : extra_stages)
       extra_nodes.push_back(std::make_unique<flow::function_node<Token, Token>>(
-          g, flow::unlimited, [&](Token t) {
+          g, flow::unlimited, handed_off([&](Token t) {
             stage(t, extra.name, [&] { extra.run(t.shape); }, false);
             return t;
-          }));
+          })));
     using DoneNode = flow::multifunction_node<Token, std::tuple<flow::continue_msg>>;
-    DoneNode done(g, flow::serial, [&](Token t, DoneNode::output_ports_type& ports) {
+    DoneNode done(g, flow::serial, handed_off([&](Token t, DoneNode::output_ports_type& ports) {
       std::unique_lock lock(bookkeeping);
       merge_seconds(result.stage_seconds, t.seconds);
       t.seconds.clear();
@@ -347,7 +380,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       report();
       lock.unlock();
       std::get<0>(ports).try_put(flow::continue_msg());  // frees a back slot
-    });
+    }));
 
     // --- wiring ------------------------------------------------------------------------------------
     flow::make_edge(source, front_limit);
@@ -386,8 +419,10 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
     flow::make_edge(*last, done);
     flow::make_edge(flow::output_port<0>(done), back_limit.decrementer());
 
+    happens_before(&handoff_edge);  // the graph as built, and what the caller wrote before
     source.activate();
     g.wait_for_all();
+    happens_after(&handoff_edge);   // everything the bodies wrote
 
   });
 

@@ -3,7 +3,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/mesh/measures.h>
 
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <array>
 
@@ -54,7 +54,7 @@ Eigen::VectorXd compute_descriptor(const Mesh& mesh, Descriptor which,
 FaceDescriptors compute_face_descriptors(const Mesh& mesh, const FaceDescriptorParams& params) {
   std::array<Eigen::VectorXd, descriptor_count> columns;
   // Each task writes its own column: the result does not depend on scheduling.
-  oneapi::tbb::parallel_for(0, descriptor_count, [&](int k) {
+  cosk::parallel_for(0, descriptor_count, [&](int k) {
     columns[static_cast<size_t>(k)] = raw_descriptor(mesh, static_cast<Descriptor>(k), params);
   });
   const Eigen::VectorXd area = face_areas(mesh);

@@ -8,7 +8,7 @@
 
 #include <embree3/rtcore.h>
 #include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -160,7 +160,7 @@ void fill_missing(Eigen::VectorXd& sdf, const std::vector<std::vector<int>>& adj
 Eigen::VectorXd bilateral_smooth(const Eigen::VectorXd& sdf, const MatX3d& centroids,
                                  const std::vector<std::vector<int>>& adjacency, int rings) {
   Eigen::VectorXd out(sdf.size());
-  oneapi::tbb::parallel_for(
+  cosk::parallel_for(
       oneapi::tbb::blocked_range<Eigen::Index>(0, sdf.size(), 256),
       [&](const oneapi::tbb::blocked_range<Eigen::Index>& range) {
         std::vector<int> window, frontier, next;
@@ -237,7 +237,7 @@ Eigen::VectorXd compute_sdf(const Mesh& mesh, const SdfParams& params) {
       cone_pattern(params.rays, 0.5 * params.cone_angle * std::numbers::pi / 180.0);
 
   Eigen::VectorXd sdf(mesh.F.rows());
-  oneapi::tbb::parallel_for(
+  cosk::parallel_for(
       oneapi::tbb::blocked_range<Eigen::Index>(0, mesh.F.rows(), 64),
       [&](const oneapi::tbb::blocked_range<Eigen::Index>& range) {
         std::vector<std::pair<double, double>> hits;

@@ -7,7 +7,7 @@
 #include <cosk/mesh/measures.h>
 
 #include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -101,7 +101,7 @@ Eigen::VectorXd shape_context_from_distances(const Mesh& mesh, const FarthestPoi
   const double log_min = std::log(params.min_radius);
   const double log_span = std::log(params.max_radius) - log_min;
   Eigen::VectorXd sc(nf);
-  oneapi::tbb::parallel_for(
+  cosk::parallel_for(
       oneapi::tbb::blocked_range<Eigen::Index>(0, nf, 256),
       [&](const oneapi::tbb::blocked_range<Eigen::Index>& range) {
         std::vector<double> dist(static_cast<size_t>(ns));

@@ -5,7 +5,7 @@
 
 #include <Spectra/SymEigsSolver.h>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +35,7 @@ class NormalisedAffinityOp {
   void perform_op(const double* x_in, double* y_out) const {
     const Eigen::Index n = scale_.size();
     for (Eigen::Index i = 0; i < n; ++i) z_(i) = scale_(i) * x_in[i];
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256),
+    cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256),
                       [&](const tbb::blocked_range<Eigen::Index>& range) {
                         for (Eigen::Index i = range.begin(); i < range.end(); ++i) {
                           double acc = 0.0;

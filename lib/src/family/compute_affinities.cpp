@@ -5,7 +5,7 @@
 
 #include <nanoflann.hpp>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -98,7 +98,7 @@ Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, Affin
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
   // Column a (contiguous) gets d(b, a) for b < a, each entry computed once and independently
   // of the thread count; the lower triangle is then mirrored, so W is exactly symmetric.
-  tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+  cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a) {
       const double* ca = block.row(a);
       double* col = W.col(a).data();
@@ -110,7 +110,7 @@ Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, Affin
     // sigma_a: distance to the local_neighbour-th nearest other row (column a, diagonal skipped)
     const int k = std::min(local_neighbour, m - 1);
     Eigen::VectorXd local(m);
-    tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+    cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
       std::vector<double> d(static_cast<size_t>(m) - 1);
       for (int a = range.begin(); a < range.end(); ++a) {
         size_t j = 0;
@@ -120,14 +120,14 @@ Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, Affin
         local(a) = d[static_cast<size_t>(k - 1)];
       }
     });
-    tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+    cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
       for (int a = range.begin(); a < range.end(); ++a)
         for (int b = 0; b < m; ++b)
           W(b, a) = b == a ? 0.0 : local_scaling_weight(W(b, a), local(a), local(b));
     });
     return W;
   }
-  tbb::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+  cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a)
       for (int b = 0; b < m; ++b)
         W(b, a) = b == a ? 0.0 : std::exp(-kernel_power(W(b, a), kernel) * scale);
@@ -149,7 +149,7 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> knn_affinity(const CumulativeBlock&
   std::vector<uint32_t> nn(static_cast<size_t>(m) * static_cast<size_t>(k));
   std::vector<double> local(static_cast<size_t>(m), 0.0);  // local_scaling sigma per row
   const int kl = std::min(local_neighbour, k);
-  tbb::parallel_for(tbb::blocked_range<int>(0, m), [&](const tbb::blocked_range<int>& range) {
+  cosk::parallel_for(tbb::blocked_range<int>(0, m), [&](const tbb::blocked_range<int>& range) {
     std::vector<uint32_t> idx(static_cast<size_t>(k) + 1);
     std::vector<double> dist(static_cast<size_t>(k) + 1);
     for (int a = range.begin(); a < range.end(); ++a) {

@@ -4,7 +4,7 @@
 #include "family/detail/splitmix.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <limits>
 #include <string>
@@ -22,7 +22,7 @@ struct Run {
 // Nearest centroid of every row (ties: lowest index) and its squared distance.
 void assign(const Eigen::MatrixXd& X, const Eigen::MatrixXd& C, Eigen::VectorXi& labels,
             Eigen::VectorXd& dist2) {
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, X.rows(), 512),
+  cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, X.rows(), 512),
                     [&](const tbb::blocked_range<Eigen::Index>& range) {
                       for (Eigen::Index i = range.begin(); i < range.end(); ++i) {
                         double best = std::numeric_limits<double>::infinity();

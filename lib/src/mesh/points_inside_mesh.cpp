@@ -2,7 +2,7 @@
 
 #include <cosk/core/errors.h>
 
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <cmath>
 #include <numbers>
@@ -18,7 +18,7 @@ std::vector<bool> points_inside_mesh(const Mesh& mesh, const MatX3d& points) {
         throw InvalidInput("points_inside_mesh: face " + std::to_string(f) +
                            " has a vertex index out of range");
   std::vector<char> inside(static_cast<size_t>(points.rows()), 0);
-  tbb::parallel_for(Eigen::Index{0}, points.rows(), [&](Eigen::Index p) {
+  cosk::parallel_for(Eigen::Index{0}, points.rows(), [&](Eigen::Index p) {
     const Vec3 q = points.row(p).transpose();
     double solid = 0;  // summed in face order: fixed order, no parallel reduction
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {

@@ -3,7 +3,7 @@
 #include <cosk/core/errors.h>
 
 #include <Eigen/Eigenvalues>
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -76,12 +76,12 @@ void conditional_row(const Eigen::MatrixXd& D2, Eigen::Index i, double perplexit
 Eigen::MatrixX2d tsne(const Eigen::MatrixXd& X, const Embedding2dParams& params) {
   const Eigen::Index n = X.rows();
   Eigen::MatrixXd D2(n, n);
-  tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
+  cosk::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
     for (Eigen::Index j = 0; j < n; ++j) D2(i, j) = (X.row(i) - X.row(j)).squaredNorm();
   });
   const double perplexity = std::clamp(params.perplexity, 1.0, std::max(1.0, (n - 1) / 3.0));
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
-  tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) { conditional_row(D2, i, perplexity, P); });
+  cosk::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) { conditional_row(D2, i, perplexity, P); });
   Eigen::MatrixXd Ps = (P + P.transpose()) / (2.0 * static_cast<double>(n));
   Ps = Ps.cwiseMax(1e-12);
   Ps.diagonal().setZero();
@@ -103,7 +103,7 @@ Eigen::MatrixX2d tsne(const Eigen::MatrixXd& X, const Embedding2dParams& params)
     const bool early = it < params.exaggeration_iterations;
     const double exag = early ? params.exaggeration : 1.0;
     const double momentum = early ? 0.5 : 0.8;
-    tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
+    cosk::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
       double s = 0.0;
       for (Eigen::Index j = 0; j < n; ++j) {
         const double dx = Y(i, 0) - Y(j, 0), dy = Y(i, 1) - Y(j, 1);
@@ -116,7 +116,7 @@ Eigen::MatrixX2d tsne(const Eigen::MatrixXd& X, const Embedding2dParams& params)
     double Z = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) Z += row_sum(i);  // fixed order
     Z = std::max(Z, 1e-300);
-    tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
+    cosk::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
       double gx = 0.0, gy = 0.0;
       for (Eigen::Index j = 0; j < n; ++j) {
         const double w = (exag * Ps(i, j) - num(i, j) / Z) * num(i, j);

@@ -3,7 +3,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/report/palette.h>
 
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -195,7 +195,7 @@ Image render_mesh(const Mesh& mesh, const RenderLayers& layers, const RenderPara
   const double node_r = params.node_radius;
 
   const int bands = (H + kBandRows - 1) / kBandRows;
-  tbb::parallel_for(0, bands, [&](int band) {
+  cosk::parallel_for(0, bands, [&](int band) {
     const int y0 = band * kBandRows, y1 = std::min(H, y0 + kBandRows);
     const size_t band_pixels = static_cast<size_t>(y1 - y0) * W;
     constexpr double none = -std::numeric_limits<double>::infinity();

@@ -6,7 +6,7 @@
 #include <cosk/segment/alpha_expansion.h>
 
 #include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -78,7 +78,7 @@ Segmentation cosegment(const Mesh& mesh, const CoSkeleton& coskeleton, int parts
 
   // d_l(f): distance of each face centroid to the nearest edge of each label.
   Eigen::MatrixXd dist(nf, nl);
-  oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<int>(0, nf), [&](const auto& range) {
+  cosk::parallel_for(oneapi::tbb::blocked_range<int>(0, nf), [&](const auto& range) {
     for (int f = range.begin(); f < range.end(); ++f) {
       const Vec3 c = centroid.row(f).transpose();
       dist.row(f).setConstant(std::numeric_limits<double>::infinity());

@@ -7,7 +7,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <nanoflann.hpp>
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -77,7 +77,7 @@ MatX3d shrinking_ball_poles(const Mesh& mesh, double separation_angle, std::vect
   ok.assign(static_cast<size_t>(nv), 0);
   constexpr double initial_radius = 0.5;  // no medial ball is wider than half the diagonal
   const double cos_separation = std::cos(separation_angle * std::numbers::pi / 180.0);
-  tbb::parallel_for(Eigen::Index{0}, nv, [&](Eigen::Index i) {
+  cosk::parallel_for(Eigen::Index{0}, nv, [&](Eigen::Index i) {
     const Vec3 p = S.row(i);
     const Vec3 n = SN.row(i);
     poles.row(i) = p;
@@ -172,7 +172,7 @@ void contract_geometry(Flow& s, const McfParams& p) {
   // cotangent of the angle opposite every halfedge, computed per face independently
   std::vector<double> cot(m.n_halfedges(), 0.0);
   const int nf_all = static_cast<int>(m.n_faces());
-  tbb::parallel_for(0, nf_all, [&](int fi) {
+  cosk::parallel_for(0, nf_all, [&](int fi) {
     const FH f(fi);
     if (m.status(f).deleted()) return;
     HH h = m.halfedge_handle(f);
@@ -391,7 +391,7 @@ int detect_degeneracies(Flow& s, double radius) {
   const OMesh& m = s.m;
   const int nv = static_cast<int>(m.n_vertices());
   std::vector<char> now(static_cast<size_t>(nv), 0);
-  tbb::parallel_for(0, nv, [&](int vi) {
+  cosk::parallel_for(0, nv, [&](int vi) {
     const VH v(vi);
     if (m.status(v).deleted() || s.fixed[static_cast<size_t>(vi)]) return;
     now[static_cast<size_t>(vi)] = is_degenerate(m, v, radius) ? 1 : 0;

@@ -2,7 +2,7 @@
 
 #include <cosk/core/errors.h>
 
-#include <tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <limits>
@@ -52,7 +52,7 @@ Skeleton feature_transform(const Mesh& mesh, const Skeleton& skeleton) {
   out.face_to_edge.resize(mesh.F.rows());
   std::vector<char> orphan(static_cast<size_t>(mesh.F.rows()), 0);
   // Each face is decided alone: the result does not depend on the thread count.
-  tbb::parallel_for(Eigen::Index{0}, mesh.F.rows(), [&](Eigen::Index f) {
+  cosk::parallel_for(Eigen::Index{0}, mesh.F.rows(), [&](Eigen::Index f) {
     const Vec3 centroid =
         (mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))).transpose() /
         3.0;

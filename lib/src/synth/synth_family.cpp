@@ -8,7 +8,7 @@
 #include <cosk/mesh/topology.h>
 #include <cosk/synth/polygonize.h>
 
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -304,7 +304,7 @@ std::vector<SynthShape> synth_family(const SynthFamilyParams& params) {
     throw InvalidInput("synth_family: unknown family");
   const double h = params.cell_size > 0 ? params.cell_size : default_cell_size(params.family);
   std::vector<SynthShape> shapes(static_cast<size_t>(params.count));
-  oneapi::tbb::parallel_for(0, params.count, [&](int i) {
+  cosk::parallel_for(0, params.count, [&](int i) {
     shapes[static_cast<size_t>(i)] = make_member(params, i, h);
   });
   return shapes;

@@ -4,7 +4,7 @@
 #include <cosk/mesh/measures.h>
 
 #include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
+#include <cosk/core/parallel_for.h>
 
 #include <algorithm>
 #include <functional>
@@ -125,7 +125,7 @@ FarthestPointSample farthest_point_sample(const Mesh& mesh, int count) {
 Eigen::MatrixXd distances_from_each(const HeatGeodesicSolver& solver,
                                     std::span<const int> sources) {
   Eigen::MatrixXd D(solver.vertex_count(), static_cast<Eigen::Index>(sources.size()));
-  oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<size_t>(0, sources.size()),
+  cosk::parallel_for(oneapi::tbb::blocked_range<size_t>(0, sources.size()),
                             [&](const oneapi::tbb::blocked_range<size_t>& range) {
                               for (size_t j = range.begin(); j != range.end(); ++j)
                                 D.col(static_cast<Eigen::Index>(j)) =
