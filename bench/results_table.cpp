@@ -397,6 +397,23 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.kernel = AffinityKernel::local_scaling;
       p.cluster.local_neighbour = k;
     });
+  for (double f : {1.5, 2.0, 3.0})
+    for (auto [name, l] : {std::pair{"average", MergeLinkage::average},
+                           std::pair{"normalised", MergeLinkage::normalised},
+                           std::pair{"single", MergeLinkage::single}})
+      v.emplace_back("over=" + std::to_string(f).substr(0, 3) + " " + name, [f, l](P& p) {
+        p.cluster.overcluster = f;
+        p.cluster.linkage = l;
+      });
+  for (double f : {0.25, 0.5, 0.75})
+    v.emplace_back("sigma=" + std::to_string(f).substr(0, 4), [f](P& p) { p.cluster.sigma_scale = f; });
+  for (double b : {0.25, 0.5, 0.75, 1.0})
+    v.emplace_back("branch=" + std::to_string(b).substr(0, 4), [b](P& p) { p.histograms.branch_context = b; });
+  for (int k : {10, 20})
+    v.emplace_back("knn=" + std::to_string(k), [k](P& p) {
+      p.cluster.dense_max_rows = 0;
+      p.cluster.neighbours = k;
+    });
   v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });
   for (int k = 0; k < descriptor_count; ++k)
     v.emplace_back(std::string("without ") + descriptor_names[k],

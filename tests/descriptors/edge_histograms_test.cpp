@@ -90,3 +90,23 @@ TEST(EdgeHistograms, BadInputThrowsInvalidInput) {
   EXPECT_THROW(edge_histograms(fx.mesh, fx.skeleton, out_of_range), InvalidInput);
   EXPECT_THROW(edge_histograms(fx.mesh, fx.skeleton, fx.descriptors, {.bins = 0}), InvalidInput);
 }
+
+TEST(EdgeHistograms, BranchContextMixesInTheWholeBranchHistogram) {
+  // Edges 0 and 1 of the fixture are one branch (node 1 has degree 2): with full context both
+  // carry the histogram of all faces; with half, the mean of their own and that one.
+  const Fixture fx;
+  const EdgeHistograms own = edge_histograms(fx.mesh, fx.skeleton, fx.descriptors);
+  const EdgeHistograms full =
+      edge_histograms(fx.mesh, fx.skeleton, fx.descriptors, {.branch_context = 1.0});
+  const EdgeHistograms half =
+      edge_histograms(fx.mesh, fx.skeleton, fx.descriptors, {.branch_context = 0.5});
+  EXPECT_LT((full.H.row(0) - full.H.row(1)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((own.H.row(0) - own.H.row(1)).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_LT((half.H.row(0) - 0.5 * (own.H.row(0) + full.H.row(0))).cwiseAbs().maxCoeff(), 1e-12);
+  for (int k = 0; k < descriptor_count; ++k)
+    EXPECT_NEAR(half.H.block(0, k * 50, 1, 50).sum(), 1.0, 1e-12);
+  EXPECT_EQ(full.empty, own.empty);
+  EXPECT_TRUE(full.H.row(2).isZero());
+  EXPECT_THROW(edge_histograms(fx.mesh, fx.skeleton, fx.descriptors, {.branch_context = 1.5}),
+               InvalidInput);
+}

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <set>
+
 using namespace cosk;
 
 namespace {
@@ -111,4 +113,21 @@ TEST(ClusterFamily, KnnSparsifiedAffinitiesRecoverThePartsToo) {
       b.push_back(sparse.edge_labels[s](e));
     }
   EXPECT_GE(test::purity(a, b, 4, 4), 0.95);
+}
+
+TEST(ClusterFamily, OverClusteringMergesBackToCPartsWithEveryLinkage) {
+  const test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 8, .edges_per_shape = 40, .parts = 3, .jitter = 0.04, .noise_descriptor = 1});
+  for (MergeLinkage linkage : {MergeLinkage::average, MergeLinkage::normalised, MergeLinkage::single}) {
+    const FamilyClustering fc = cluster_family(
+        fam.shapes,
+        {.parts = 3, .kernel = AffinityKernel::paper_linear, .overcluster = 2.0, .linkage = linkage});
+    EXPECT_EQ(fc.parts, 3);
+    std::set<int> used;
+    for (const auto& l : fc.edge_labels)
+      for (Eigen::Index e = 0; e < l.size(); ++e) used.insert(l(e));
+    EXPECT_EQ(used, (std::set<int>{0, 1, 2}));
+    EXPECT_GE(family_purity(fc, fam, 3), 0.9) << static_cast<int>(linkage);
+    EXPECT_EQ(fc.embedding.cols(), 3);
+  }
 }

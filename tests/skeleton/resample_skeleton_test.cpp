@@ -174,3 +174,31 @@ TEST(ResampleSkeleton, RejectsBadInput) {
   out_of_range.vertex_to_node(0) = 99;
   EXPECT_THROW(resample_skeleton(out_of_range), InvalidInput);
 }
+
+TEST(SkeletonBranches, EdgesMeetingAtDegreeTwoNodesShareABranch) {
+  // A "Y": node 0 is the branch node, three arms of 3, 2 and 1 edges.
+  Skeleton y;
+  y.nodes = MatX3d::Zero(7, 3);
+  y.edges.resize(6, 2);
+  y.edges << 0, 1, 1, 2, 2, 3,  // arm a: edges 0-2
+      0, 4, 4, 5,               // arm b: edges 3-4
+      0, 6;                     // arm c: edge 5
+  const Eigen::VectorXi branch = skeleton_branches(y);
+  ASSERT_EQ(branch.size(), 6);
+  EXPECT_EQ(branch(0), 0);
+  EXPECT_EQ(branch(1), 0);
+  EXPECT_EQ(branch(2), 0);
+  EXPECT_EQ(branch(3), 1);
+  EXPECT_EQ(branch(4), 1);
+  EXPECT_EQ(branch(5), 2);
+}
+
+TEST(SkeletonBranches, APureCycleIsOneBranchAndBadEdgesThrow) {
+  Skeleton ring;
+  ring.nodes = MatX3d::Zero(4, 3);
+  ring.edges.resize(4, 2);
+  ring.edges << 0, 1, 1, 2, 2, 3, 3, 0;
+  EXPECT_EQ(skeleton_branches(ring), Eigen::VectorXi::Zero(4));
+  ring.edges(3, 1) = 9;
+  EXPECT_THROW(skeleton_branches(ring), InvalidInput);
+}

@@ -2,6 +2,7 @@
 
 #include <cosk/core/errors.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/skeleton/skeleton_topology.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,8 @@ EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,
   const Eigen::Index ne = skeleton.edges.rows();
   if (params.bins < 1 || params.bins > 10000)
     throw InvalidInput(with_context(name, "edge histograms: bins must be in [1, 10000]"));
+  if (!(params.branch_context >= 0.0 && params.branch_context <= 1.0))
+    throw InvalidInput(with_context(name, "edge histograms: branch_context must be in [0, 1]"));
   if (skeleton.face_to_edge.size() != nf)
     throw InvalidInput(with_context(
         name, "edge histograms: face_to_edge has " + std::to_string(skeleton.face_to_edge.size()) +
@@ -73,6 +76,23 @@ EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,
       const double sum = block.sum();
       block /= sum > 0 ? sum : total;
     }
+  }
+  if (params.branch_context > 0.0 && ne > 0) {
+    // area-weighted mean of the branch's edge histograms = the histogram of all its faces
+    const Eigen::VectorXi branch = skeleton_branches(skeleton);
+    const int nb = branch.maxCoeff() + 1;
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(nb, out.H.cols());
+    Eigen::VectorXd weight = Eigen::VectorXd::Zero(nb);
+    for (Eigen::Index e = 0; e < ne; ++e) {
+      if (out.empty[static_cast<size_t>(e)]) continue;
+      const double w = edge_area(e) > 0 ? edge_area(e) : static_cast<double>(edge_faces(e));
+      B.row(branch(e)) += w * out.H.row(e);
+      weight(branch(e)) += w;
+    }
+    const double beta = params.branch_context;
+    for (Eigen::Index e = 0; e < ne; ++e)
+      if (!out.empty[static_cast<size_t>(e)])
+        out.H.row(e) = (1.0 - beta) * out.H.row(e) + (beta / weight(branch(e))) * B.row(branch(e));
   }
   return out;
 }

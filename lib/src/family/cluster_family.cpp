@@ -5,9 +5,85 @@
 #include <cosk/family/kmeans.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace cosk {
+namespace {
+
+// W(a,b) for every pair of clusters under `linkage`, W = sum_k alpha_k W_k.
+Eigen::MatrixXd cluster_association(const Affinities& A, const std::array<double, descriptor_count>& alpha,
+                                    const Eigen::VectorXi& labels, int clusters,
+                                    MergeLinkage linkage) {
+  const Eigen::Index m = A.rows;
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(clusters, clusters);
+  if (linkage == MergeLinkage::single) {
+    // max over pairs of the aggregated affinity
+    for (Eigen::Index i = 0; i < m; ++i) {
+      Eigen::VectorXd row = Eigen::VectorXd::Zero(m);
+      for (int k = 0; k < descriptor_count; ++k) {
+        if (!(alpha[k] > 0.0)) continue;
+        if (A.is_sparse)
+          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A.sparse[k], i); it; ++it)
+            row(it.col()) += alpha[k] * it.value();
+        else
+          row += alpha[k] * A.dense[k].col(i);
+      }
+      for (Eigen::Index j = 0; j < m; ++j) {
+        double& s = S(labels(i), labels(j));
+        s = std::max(s, row(j));
+      }
+    }
+    return S;
+  }
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(m, clusters);
+  for (Eigen::Index i = 0; i < m; ++i) Z(i, labels(i)) = 1.0;
+  for (int k = 0; k < descriptor_count; ++k) {
+    if (!(alpha[k] > 0.0)) continue;
+    const Eigen::MatrixXd WZ = A.is_sparse ? Eigen::MatrixXd(A.sparse[k] * Z) : Eigen::MatrixXd(A.dense[k] * Z);
+    S.noalias() += alpha[k] * (Z.transpose() * WZ);
+  }
+  const Eigen::VectorXd n = Z.colwise().sum().transpose();
+  Eigen::MatrixXd out(clusters, clusters);
+  for (int a = 0; a < clusters; ++a)
+    for (int b = 0; b < clusters; ++b)
+      out(a, b) = linkage == MergeLinkage::average
+                      ? S(a, b) / std::max(1.0, n(a) * n(b))
+                      : S(a, b) / std::sqrt(std::max(S(a, a), 1e-300) * std::max(S(b, b), 1e-300));
+  return out;
+}
+
+// Greedy agglomeration of `from` clusters into `to`: merge the most associated pair, recompute.
+Eigen::VectorXi merge_clusters(const Affinities& A, const std::array<double, descriptor_count>& alpha,
+                               Eigen::VectorXi labels, int from, int to, MergeLinkage linkage) {
+  for (int count = from; count > to; --count) {
+    const Eigen::MatrixXd S = cluster_association(A, alpha, labels, count, linkage);
+    int best_a = 0, best_b = 1;
+    double best = -1.0;
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b)
+        if (S(a, b) > best) {
+          best = S(a, b);
+          best_a = a;
+          best_b = b;
+        }
+    for (Eigen::Index i = 0; i < labels.size(); ++i) {
+      if (labels(i) == best_b) labels(i) = best_a;
+      if (labels(i) > best_b) --labels(i);
+    }
+  }
+  // number clusters by first member row, as kmeans does
+  std::vector<int> renumber(static_cast<size_t>(to), -1);
+  int next = 0;
+  for (Eigen::Index i = 0; i < labels.size(); ++i) {
+    int& r = renumber[static_cast<size_t>(labels(i))];
+    if (r < 0) r = next++;
+    labels(i) = r;
+  }
+  return labels;
+}
+
+}  // namespace
 
 FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
                                 const ClusterParams& params) {
@@ -41,7 +117,8 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
   Affinities A = compute_affinities(rows, {.dense_max_rows = params.dense_max_rows,
                                            .neighbours = params.neighbours,
                                            .kernel = params.kernel,
-                                           .local_neighbour = params.local_neighbour});
+                                           .local_neighbour = params.local_neighbour,
+                                           .sigma_scale = params.sigma_scale});
   for (int k = 0; k < descriptor_count; ++k) {
     if (params.use_descriptor[static_cast<size_t>(k)]) continue;
     if (A.is_sparse)
@@ -73,10 +150,15 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     throw InvalidInput("cluster_family: " + std::to_string(C) + " parts but only " +
                        std::to_string(used) + " non-empty edges");
 
+  const int over = std::clamp(static_cast<int>(std::lround(params.overcluster * C)), C,
+                              static_cast<int>(used - 1));
   const AascResult embedding = aasc(A, {.clusters = C, .max_iterations = params.max_iterations});
-  const KMeansResult km = kmeans(embedding.F, {.clusters = C,
-                                               .restarts = params.kmeans_restarts,
-                                               .seed = params.seed});
+  KMeansResult km = kmeans(embedding.F, {.clusters = over,
+                                         .restarts = params.kmeans_restarts,
+                                         .seed = params.seed});
+  if (over > C) {
+    km.labels = merge_clusters(A, embedding.alpha, km.labels, over, C, params.linkage);
+  }
 
   out.alpha = embedding.alpha;
   out.parts = C;

@@ -217,7 +217,7 @@ Affinities compute_affinities(const Eigen::MatrixXd& histograms, const AffinityP
       }
     }
     out.sigma[k] = mean_pairwise_l1(block);
-    const double scale = kernel_scale(out.sigma[k]);
+    const double scale = kernel_scale(params.sigma_scale * out.sigma[k]);
     if (out.is_sparse)
       out.sparse[k] =
           knn_affinity(block, scale, params.neighbours, params.kernel, params.local_neighbour);

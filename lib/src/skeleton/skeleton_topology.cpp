@@ -45,4 +45,37 @@ SkeletonTopology skeleton_topology(const Skeleton& skeleton) {
   return t;
 }
 
+Eigen::VectorXi skeleton_branches(const Skeleton& skeleton) {
+  const SkeletonTopology topology = skeleton_topology(skeleton);  // validates the edges
+  const auto ne = static_cast<int>(skeleton.edges.rows());
+  std::vector<int> parent(static_cast<size_t>(ne));
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int e) {
+    while (parent[e] != e) e = parent[e] = parent[parent[e]];
+    return e;
+  };
+  std::vector<int> first_edge_at(static_cast<size_t>(skeleton.nodes.rows()), -1);
+  for (int e = 0; e < ne; ++e)
+    for (int end = 0; end < 2; ++end) {
+      const int v = skeleton.edges(e, end);
+      if (topology.degree(v) != 2) continue;
+      int& other = first_edge_at[static_cast<size_t>(v)];
+      if (other < 0) {
+        other = e;
+      } else {
+        const int a = root(e), b = root(other);
+        parent[std::max(a, b)] = std::min(a, b);  // the root is the lowest edge
+      }
+    }
+  Eigen::VectorXi branch(ne);
+  std::vector<int> id(static_cast<size_t>(ne), -1);
+  int next = 0;
+  for (int e = 0; e < ne; ++e) {
+    int& r = id[static_cast<size_t>(root(e))];
+    if (r < 0) r = next++;
+    branch(e) = r;
+  }
+  return branch;
+}
+
 }  // namespace cosk

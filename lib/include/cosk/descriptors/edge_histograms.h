@@ -11,6 +11,10 @@ namespace cosk {
 /// Parameters of `edge_histograms`.
 struct HistogramParams {
   int bins = 50;           ///< bins per descriptor over [0, 1] (count)
+  /// Branch context beta in [0, 1]: each edge's histogram becomes (1 - beta) x its own + beta x
+  /// that of its whole skeleton branch (`skeleton_branches`), so the edges of one limb look
+  /// alike even where a descriptor drifts along it. 0 = the paper's per-edge histograms.
+  double branch_context = 0.0;
   std::string name = {};   ///< shape name used in error messages
 };
 

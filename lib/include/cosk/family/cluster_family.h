@@ -12,6 +12,14 @@
 
 namespace cosk {
 
+/// How `cluster_family` scores two clusters for merging, from the aggregated affinity
+/// W = sum_k alpha_k W_k and the cluster sizes n_a, n_b.
+enum class MergeLinkage {
+  average,     ///< W(a,b) / (n_a n_b): mean affinity of their pairs
+  normalised,  ///< W(a,b) / sqrt(W(a,a) W(b,b)): association relative to their own cohesion
+  single,      ///< max of W over their pairs (chains of similar edges merge)
+};
+
 /// Parameters of `cluster_family`.
 struct ClusterParams {
   int parts = 0;             ///< C, number of parts; 0 = suggest it from the eigengap
@@ -23,6 +31,12 @@ struct ClusterParams {
   int neighbours = 40;       ///< k of the kNN-sparsified affinities
   AffinityKernel kernel = AffinityKernel::squared;  ///< EMD -> affinity kernel (see its doc)
   int local_neighbour = 7;   ///< neighbour that sets sigma of the local_scaling kernel (count)
+  double sigma_scale = 1.0;  ///< kernel width: sigma_k = sigma_scale x mean EMD (Eq. 1: 1)
+  /// Over-clustering factor: when > 1, k-means makes round(factor * C) clusters in an embedding
+  /// of that many eigenvectors, and the two most associated clusters are merged until C remain
+  /// (see `merge_clusters`). 1 = the paper's plain k-means into C.
+  double overcluster = 1.0;
+  MergeLinkage linkage = MergeLinkage::average;  ///< association of two clusters when merging
   /// descriptors whose affinity takes part (SDF, CF, SC, AGD, GB); a left-out W_k is zero and
   /// AASC gives it no weight (for ablations); at least one must be on
   std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};

@@ -31,6 +31,7 @@ struct AffinityParams {
   int neighbours = 40;        ///< k of the kNN sparsification (neighbours per row, before union)
   AffinityKernel kernel = AffinityKernel::squared;  ///< d -> affinity (unitless)
   int local_neighbour = 7;  ///< which neighbour sets sigma_a for `local_scaling` (count)
+  double sigma_scale = 1.0;  ///< the kernel's sigma_k is this times the mean EMD (Eq. 1: 1)
 };
 
 /// The five affinity matrices W_1..W_5 of a family, one row/column per (non-empty) edge, in

@@ -22,4 +22,11 @@ struct SkeletonTopology {
 /// \throws InvalidInput when an edge refers to a node outside [0, #N) or is a self-loop.
 SkeletonTopology skeleton_topology(const Skeleton& skeleton);
 
+/// The branch of every edge: branches are the maximal paths whose interior nodes have degree 2
+/// (between leaves and branch nodes; a cycle of degree-2 nodes is one branch). Two edges meeting
+/// at a degree-2 node share a branch. Branches are numbered 0, 1, ... by their lowest edge.
+/// \return `#E` branch ids.
+/// \throws InvalidInput when an edge refers to a node outside [0, #N) or is a self-loop.
+Eigen::VectorXi skeleton_branches(const Skeleton& skeleton);
+
 }  // namespace cosk
