@@ -11,6 +11,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/io/read_mesh.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
 #include <cosk/skeleton/extract_skeleton_mcf.h>
@@ -29,6 +30,7 @@
 #include <CGAL/Surface_mesh.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -36,7 +38,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -138,33 +139,10 @@ Graph cgal_skeleton(const SurfaceMesh& sm) {
 
 // ---- quality measures ----------------------------------------------------------------------
 
-/// Generalised winding number of `mesh` at `q` (1 inside, 0 outside a closed oriented mesh).
-double winding_number(const Mesh& mesh, const Vec3& q) {
-  double w = 0;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const Vec3 a = mesh.V.row(mesh.F(f, 0)).transpose() - q;
-    const Vec3 b = mesh.V.row(mesh.F(f, 1)).transpose() - q;
-    const Vec3 c = mesh.V.row(mesh.F(f, 2)).transpose() - q;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    w += 2.0 * std::atan2(num, den);
-  }
-  return w / (4.0 * std::numbers::pi);
-}
-
 double fraction_inside(const Mesh& mesh, const MatX3d& nodes) {
-  int inside = 0;
-  for (Eigen::Index i = 0; i < nodes.rows(); ++i)
-    if (winding_number(mesh, nodes.row(i).transpose()) > 0.5) ++inside;
-  return nodes.rows() ? static_cast<double>(inside) / static_cast<double>(nodes.rows()) : 0.0;
-}
-
-double point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+  const std::vector<bool> inside = points_inside_mesh(mesh, nodes);
+  const auto count = std::count(inside.begin(), inside.end(), true);
+  return nodes.rows() ? static_cast<double>(count) / static_cast<double>(nodes.rows()) : 0.0;
 }
 
 /// Mean distance from points sampled along `from`'s edges (8 per edge + nodes) to `to`'s edges.
@@ -174,7 +152,8 @@ double mean_distance(const Graph& from, const Graph& to) {
   auto dist = [&](const Vec3& p) {
     double best = std::numeric_limits<double>::infinity();
     for (Eigen::Index e = 0; e < to.edges.rows(); ++e)
-      best = std::min(best, point_segment(p, to.nodes.row(to.edges(e, 0)), to.nodes.row(to.edges(e, 1))));
+      best = std::min(best, std::sqrt(point_segment_distance2(p, to.nodes.row(to.edges(e, 0)),
+                                                                to.nodes.row(to.edges(e, 1)))));
     return best;
   };
   for (Eigen::Index e = 0; e < from.edges.rows(); ++e) {

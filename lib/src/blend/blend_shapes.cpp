@@ -25,13 +25,6 @@ struct Piece {
   std::vector<int> faces;
 };
 
-double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 int find_root(std::vector<int>& parent, int x) {
   while (parent[static_cast<size_t>(x)] != x) {
     parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
@@ -168,8 +161,8 @@ std::vector<Piece> pieces_of(const BlendSource& s, int label) {
     size_t best_piece = 0;
     for (size_t p = 0; p < pieces.size(); ++p)
       for (int e : pieces[p].edges) {
-        const double d = point_segment_distance(c, k.nodes.row(k.edges(e, 0)).transpose(),
-                                                k.nodes.row(k.edges(e, 1)).transpose());
+        const double d = std::sqrt(point_segment_distance2(c, k.nodes.row(k.edges(e, 0)).transpose(),
+                                                k.nodes.row(k.edges(e, 1)).transpose()));
         if (d < best) {
           best = d;
           best_piece = p;

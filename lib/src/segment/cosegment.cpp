@@ -16,13 +16,6 @@
 namespace cosk {
 namespace {
 
-double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 void check_input(const Mesh& mesh, const CoSkeleton& cs, int parts, const CosegmentParams& pr) {
   const std::string& ctx = pr.name;
   const Skeleton& s = cs.skeleton;
@@ -84,8 +77,8 @@ Segmentation cosegment(const Mesh& mesh, const CoSkeleton& coskeleton, int parts
       dist.row(f).setConstant(std::numeric_limits<double>::infinity());
       for (int e = 0; e < ne; ++e) {
         const int k = dense[static_cast<size_t>(coskeleton.edge_label(e))];
-        const double d = point_segment_distance(c, skel.nodes.row(skel.edges(e, 0)).transpose(),
-                                                skel.nodes.row(skel.edges(e, 1)).transpose());
+        const double d = std::sqrt(point_segment_distance2(c, skel.nodes.row(skel.edges(e, 0)).transpose(),
+                                                skel.nodes.row(skel.edges(e, 1)).transpose()));
         dist(f, k) = std::min(dist(f, k), d);
       }
     }

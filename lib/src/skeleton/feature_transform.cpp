@@ -1,8 +1,8 @@
 #include <cosk/skeleton/feature_transform.h>
 
 #include <cosk/core/errors.h>
-
 #include <cosk/core/parallel_for.h>
+#include <cosk/mesh/measures.h>
 
 #include <algorithm>
 #include <limits>
@@ -10,17 +10,6 @@
 #include <vector>
 
 namespace cosk {
-namespace {
-
-double point_segment_distance2(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).squaredNorm();
-}
-
-}  // namespace
-
 Skeleton feature_transform(const Mesh& mesh, const Skeleton& skeleton) {
   const auto nv = mesh.V.rows();
   const auto nn = static_cast<int>(skeleton.nodes.rows());

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+
 namespace cosk {
 
 /// `#F` area of every triangle.
@@ -26,6 +28,18 @@ double bounding_box_diagonal(const Mesh& mesh);
 
 /// Total surface area.
 double surface_area(const Mesh& mesh);
+
+/// Parameter t in [0, 1] of the point a + t (b - a) of segment a-b nearest to `p` (0 if a == b).
+inline double nearest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  return len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+}
+
+/// Squared distance from `p` to the segment a-b.
+inline double point_segment_distance2(const Vec3& p, const Vec3& a, const Vec3& b) {
+  return (p - (a + nearest_on_segment(p, a, b) * (b - a))).squaredNorm();
+}
 
 /// Signed enclosed volume (divergence theorem); positive for a closed mesh with outward normals.
 double signed_volume(const Mesh& mesh);

@@ -4,6 +4,7 @@
 /// (negative inside, positive outside; units are those of the coordinates).
 
 #include <cosk/core/types.h>
+#include <cosk/mesh/measures.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,19 +16,14 @@ inline double sphere(const Vec3& p, const Vec3& c, double r) { return (p - c).no
 
 /// Distance to a capsule: the segment a-b thickened by radius `r`.
 inline double capsule(const Vec3& p, const Vec3& a, const Vec3& b, double r) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm() - r;
+  return std::sqrt(point_segment_distance2(p, a, b)) - r;
 }
 
 /// Distance to a cone-capsule: the segment a-b with radius varying linearly from ra to rb
 /// (an approximation of the exact distance, exact when ra == rb).
 inline double tapered_capsule(const Vec3& p, const Vec3& a, const Vec3& b, double ra, double rb) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm() - (ra + t * (rb - ra));
+  const double t = nearest_on_segment(p, a, b);
+  return (p - (a + t * (b - a))).norm() - (ra + t * (rb - ra));
 }
 
 /// Distance to a torus around the z axis through `c`: major radius R, minor radius r.
