@@ -85,6 +85,7 @@ set(COSK_CORE_SOURCES
   # pipeline/
   src/pipeline/pipeline_steps.cpp
   src/pipeline/run_family_sequential.cpp
+  src/pipeline/shape_cache.cpp
   src/pipeline/shape_failure.cpp
 )
 

@@ -167,6 +167,9 @@ endif()
 cosk_add_test(test_pipeline
   pipeline/run_family_test.cpp
 )
+cosk_add_test(test_shape_cache
+  pipeline/shape_cache_test.cpp
+)
 
 # robustness: `cosk run` like a user, on bad family members, limits, and determinism
 if(TARGET cosk_cli)

@@ -43,6 +43,7 @@ struct RunOptions {
   std::string method = "mcf";
   std::uint64_t seed = 1;
   std::string trace;
+  std::string cache;  // folder of the per-shape result cache
   bool fail_fast = false;
   double time_budget = 0.0;
   std::size_t max_faces = 0;
@@ -155,6 +156,7 @@ int run(const RunOptions& options) {
   params.seed = options.seed;
   params.error_policy = options.fail_fast ? ErrorPolicy::fail_fast : ErrorPolicy::skip_shape;
   params.shape_time_budget = options.time_budget;
+  params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
   std::vector<std::filesystem::path> inputs(options.inputs.begin(), options.inputs.end());
@@ -250,6 +252,9 @@ void register_run(CLI::App& app, Action& selected) {
       ->check(CLI::IsMember({"mcf", "contraction"}));
   sub->add_option("--seed", options->seed, "seed of the randomised steps (k-means)");
   sub->add_option("--trace", options->trace, "write a Chrome trace-event JSON of the run");
+  sub->add_option("--cache", options->cache,
+                  "folder of per-shape results keyed by mesh bytes + parameters: a re-run (another "
+                  "--parts, say) skips to clustering");
   sub->add_flag("--fail-fast", options->fail_fast, "stop at the first failing shape");
   sub->add_option("--time-budget", options->time_budget, "seconds per shape (0: unlimited)")
       ->check(CLI::NonNegativeNumber);

@@ -4,12 +4,14 @@
 #include <cosk/graph/trace.h>
 #include <cosk/mesh/input_face_map.h>
 #include <cosk/pipeline/run_family_sequential.h>
+#include <cosk/pipeline/shape_cache.h>
 #include <cosk/pipeline/shape_failure.h>
 
 #include <oneapi/tbb/flow_graph.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -64,7 +66,9 @@ struct Token {
   std::shared_ptr<const ShapeFailure> failure;
   std::map<std::string, double> seconds;  // busy time per stage
   Clock::time_point start;
-  Handoff handoff;  // last: see Handoff
+  std::string cache_key;  // "" when the run has no cache (or the file is unreadable)
+  bool cached = false;    // per-shape results restored from the cache: skip to the barrier
+  Handoff handoff;        // last: see Handoff
 };
 
 // One descriptor of one shape, joined back by key.
@@ -188,11 +192,22 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
     }));
     flow::limiter_node<Token> front_limit(g, in_flight);
 
+    std::atomic<int> cache_hits = 0, cache_write_failures = 0;
     flow::function_node<Token, Token> read(g, flow::unlimited, handed_off([&](Token t) {
+      if (!t.failure) t.cache_key = cache_key_or_empty(t.shape.path, params);
+      if (!t.cache_key.empty()) {
+        if (auto cached = read_cached_shape(params.cache_dir, t.cache_key)) {
+          restore_cached_shape(t.shape, std::move(*cached));
+          t.cached = true;
+          ++cache_hits;
+          return t;
+        }
+      }
       stage(t, "read", [&] { t.raw = share(steps.read(t.shape.path)); });
       return t;
     }));
     flow::function_node<Token, Token> validate(g, flow::unlimited, handed_off([&](Token t) {
+      if (t.cached) return t;
       stage(t, "validate", [&] {
         t.shape.mesh = share(steps.validate(*t.raw, t.shape.path.filename().string()));
         t.shape.input_face = input_face_map(*t.raw, *t.shape.mesh);
@@ -203,10 +218,12 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       return t;
     }));
     flow::function_node<Token, Token> skeletonize(g, flow::unlimited, handed_off([&](Token t) {
+      if (t.cached) return t;
       stage(t, "skeleton", [&] { t.initial = share(steps.skeletonize(*t.shape.mesh)); });
       return t;
     }));
     flow::function_node<Token, Token> refine(g, flow::unlimited, handed_off([&](Token t) {
+      if (t.cached) return t;
       stage(t, "refine_skeleton", [&] {
         t.shape.skeleton = share(steps.refine_skeleton(*t.shape.mesh, *t.initial));
       });
@@ -221,6 +238,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       descriptor_nodes.push_back(std::make_unique<flow::function_node<Token, DescriptorToken>>(
           g, flow::unlimited, handed_off([&, k, name](Token t) {
             DescriptorToken out{.index = t.index};
+            if (t.cached) return out;
             stage(t, name, [&] {
               out.values = share(steps.descriptors[static_cast<size_t>(k)](*t.shape.mesh));
             }, /*budgeted=*/false);
@@ -238,6 +256,7 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
 
     flow::function_node<Joined, Token> histograms(g, flow::unlimited, handed_off([&](const Joined& joined) {
       Token t = std::get<0>(joined);
+      if (t.cached) return t;
       const std::array<const DescriptorToken*, descriptor_count> parts = {
           &std::get<1>(joined), &std::get<2>(joined), &std::get<3>(joined), &std::get<4>(joined),
           &std::get<5>(joined)};
@@ -255,6 +274,8 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
         t.shape.descriptors = share(std::move(descriptors));
         t.shape.histograms = share(steps.histograms(*t.shape.mesh, *t.shape.skeleton, *t.shape.descriptors));
       });
+      if (!t.failure && !t.cache_key.empty() && !store_in_cache(params.cache_dir, t.cache_key, t.shape))
+        ++cache_write_failures;
       return t;
     }));
 
@@ -423,6 +444,8 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
     source.activate();
     g.wait_for_all();
     happens_after(&handoff_edge);   // everything the bodies wrote
+    result.cache_hits = cache_hits.load();
+    result.cache_write_failures = cache_write_failures.load();
 
   });
 

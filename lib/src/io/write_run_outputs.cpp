@@ -76,6 +76,10 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
   for (const auto& [stage, seconds] : result.stage_seconds) timings[stage] = seconds;
   timings["wall"] = result.wall_seconds;
   json["timings"] = timings;
+  if (!params.cache_dir.empty())
+    json["cache"] = {{"dir", params.cache_dir.string()},
+                     {"hits", result.cache_hits},
+                     {"write_failures", result.cache_write_failures}};
   return json;
 }
 

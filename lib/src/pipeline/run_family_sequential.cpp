@@ -2,6 +2,7 @@
 
 #include <cosk/core/errors.h>
 #include <cosk/mesh/input_face_map.h>
+#include <cosk/pipeline/shape_cache.h>
 #include <cosk/pipeline/shape_failure.h>
 
 #include <algorithm>
@@ -94,6 +95,15 @@ FamilyResult run_family_sequential(const std::vector<fs::path>& meshes, const Pi
       if (!names.insert(name).second) throw duplicate_name_error(path);
       StageTimer timed{result.stage_seconds, Clock::now(), params.shape_time_budget};
       ShapeOutcome shape{.name = name, .path = path};
+      const std::string cache_key = cache_key_or_empty(path, params);
+      if (!cache_key.empty()) {
+        if (auto cached = read_cached_shape(params.cache_dir, cache_key)) {
+          restore_cached_shape(shape, std::move(*cached));
+          ++result.cache_hits;
+          result.shapes.push_back(std::move(shape));
+          continue;
+        }
+      }
       Mesh raw = timed("read", stage, [&] { return steps.read(path); });
       shape.mesh = share(timed("validate", stage, [&] {
         return steps.validate(raw, path.filename().string());
@@ -115,6 +125,8 @@ FamilyResult run_family_sequential(const std::vector<fs::path>& meshes, const Pi
       shape.histograms = share(timed("histograms", stage, [&] {
         return steps.histograms(*shape.mesh, *shape.skeleton, *shape.descriptors);
       }));
+      if (!cache_key.empty() && !store_in_cache(params.cache_dir, cache_key, shape))
+        ++result.cache_write_failures;
       result.shapes.push_back(std::move(shape));
     } catch (...) {
       fail(path, stage);
@@ -142,6 +154,10 @@ FamilyResult run_family_sequential(const std::vector<fs::path>& meshes, const Pi
     std::string stage;
     try {
       StageTimer timed{result.stage_seconds, Clock::now(), 0.0};
+      if (!shape.mesh)  // from the cache: only the mesh's file was kept
+        shape.mesh = share(timed("reload", stage, [&] {
+          return steps.validate(steps.read(shape.path), shape.path.filename().string());
+        }));
       shape.cluster_labels = result.clustering.edge_labels[id];
       shape.semantic_labels = timed("prune_semantic", stage, [&] {
         return steps.prune_semantic(*shape.skeleton, shape.cluster_labels);

@@ -48,6 +48,8 @@ struct FamilyResult {
   bool cancelled = false;              ///< the run was cancelled before it finished
   std::map<std::string, double> stage_seconds;  ///< summed busy time per stage, seconds
   double wall_seconds = 0.0;           ///< wall-clock time of the whole run
+  int cache_hits = 0;                  ///< shapes whose per-shape results came from the cache
+  int cache_write_failures = 0;        ///< computed shapes whose cache entry could not be written
 };
 
 }  // namespace cosk

@@ -17,6 +17,8 @@
 #include <cosk/skeleton/skeletonizer.h>
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
 
 namespace cosk {
 
@@ -32,6 +34,9 @@ struct PipelineParams {
   std::uint64_t seed = 1;   ///< seed of every randomised step (k-means)
   ErrorPolicy error_policy = ErrorPolicy::skip_shape;  ///< what a failing shape does to the run
   double shape_time_budget = 0.0;  ///< seconds a shape may spend in its per-shape stages; 0: none
+  /// Folder of the per-shape result cache (`shape_cache.h`); empty: no cache.
+  std::filesystem::path cache_dir = {};
+  std::string cache_tag = {};  ///< names custom per-shape steps in the cache key (see shape_cache.h)
 
   ReadMeshParams read{};                 ///< mesh reading limits
   ValidateParams validate{};             ///< what validation repairs or rejects
