@@ -233,6 +233,10 @@ int run(const RunOptions& options) {
   if (result.clustering.parts_suggested)
     std::cerr << "cosk run: --parts not given; using C = " << result.clustering.parts
               << " suggested by the eigengap\n";
+  if (!options.cache.empty())
+    std::cout << "cosk run: cache " << options.cache << ": " << result.cache_hits << " of "
+              << result.expected_shapes << " shapes reused, " << result.cache_write_failures
+              << " entries not written\n";
   std::cout << "cosk run: " << result.shapes.size() << " shapes done, " << result.failures.size()
             << " failed, C = " << result.clustering.parts << ", results in " << options.out << "\n";
   return result.failures.empty() ? ExitCode::ok : ExitCode::invalid_input;
