@@ -11,12 +11,17 @@
 #include <cosk/graph/run_family_pipeline.h>
 #include <cosk/graph/trace.h>
 #include <cosk/io/labels_io.h>
+#include <cosk/io/skeleton_io.h>
+#include <cosk/io/read_mesh.h>
 #include <cosk/io/segmentation_io.h>
 #include <cosk/io/write_run_outputs.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/mesh/validate_mesh.h>
+#include <cosk/mesh/input_face_map.h>
 #include <cosk/segment/evaluate_segmentation.h>
 #include <cosk/pipeline/run_family_sequential.h>
 #include <cosk/pipeline/shape_failure.h>
+#include <cosk/report/render_shape_images.h>
 #include <cosk/report/write_report.h>
 
 #include <nlohmann/json.hpp>
@@ -114,11 +119,127 @@ void score(const std::filesystem::path& dir, const std::map<std::string, ScoredS
   }
 }
 
+// The report's pictures (and, with --truth, what scoring needs), taken while each shape still
+// holds its mesh; shapes may be added from several threads.
+class ReportPictures {
+ public:
+  ReportPictures(const ShapeImageParams& params, bool scoring) : params_(params), scoring_(scoring) {}
+
+  void add(const ShapeOutcome& shape) {
+    if (!shape.mesh) return;  // nothing to draw: the report shows the shape's counts only
+    const auto start = std::chrono::steady_clock::now();
+    ShapeImages pics = render_shape_images(shape, params_);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    ScoredShape sc;
+    if (scoring_ && shape.segmentation) {
+      const Eigen::VectorXd area = face_areas(*shape.mesh);
+      sc.predicted.resize(shape.input_face.size());
+      sc.area.resize(shape.input_face.size());
+      for (Eigen::Index f = 0; f < shape.input_face.size(); ++f) {
+        sc.predicted(f) = shape.segmentation->face_label(shape.input_face(f));
+        sc.area(f) = area(shape.input_face(f));
+      }
+    }
+    const std::lock_guard lock(mutex_);
+    images_.emplace(shape.name, std::move(pics));
+    if (sc.predicted.size() > 0) scored_.emplace(shape.name, std::move(sc));
+    render_seconds_ += took.count();
+  }
+
+  const std::map<std::string, ShapeImages>& images() const { return images_; }
+  const std::map<std::string, ScoredShape>& scored() const { return scored_; }
+  double render_seconds() const { return render_seconds_; }
+
+ private:
+  ShapeImageParams params_;
+  bool scoring_;
+  std::mutex mutex_;
+  std::map<std::string, ShapeImages> images_;
+  std::map<std::string, ScoredShape> scored_;
+  double render_seconds_ = 0.0;  // summed over shapes
+};
+
+void write_report_html(const std::filesystem::path& out, const FamilyResult& result,
+                       const ReportPictures& pictures, const PipelineParams& params,
+                       ReportParams& report_params, const std::string& truth) {
+  if (!truth.empty()) score(truth, pictures.scored(), report_params);
+  const auto start = std::chrono::steady_clock::now();
+  write_report(out / "report.html", result, pictures.images(), params, report_params);
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+  std::cout << "cosk run: report.html " << std::filesystem::file_size(out / "report.html") / 1024
+            << " KiB; renders " << pictures.render_seconds() << " s (summed over shapes), page "
+            << took.count() << " s\n";
+}
+
+// One shape as a finished run left it in `out` (its mesh re-read from its input file): what the
+// report draws. Used by rank 0 of an MPI run, which never held the other ranks' shapes.
+ShapeOutcome load_finished_shape(const std::filesystem::path& out, const nlohmann::json& entry,
+                                 const PipelineParams& params) {
+  ShapeOutcome shape;
+  shape.name = entry.at("name").get<std::string>();
+  shape.path = entry.at("path").get<std::string>();
+  const Mesh raw = read_mesh(shape.path, params.read);
+  shape.mesh = share(validate_mesh(raw, shape.path.filename().string(), params.validate));
+  shape.input_face = input_face_map(raw, *shape.mesh);
+  shape.vertices = static_cast<int>(shape.mesh->V.rows());
+  shape.faces = static_cast<int>(shape.mesh->F.rows());
+  const std::filesystem::path dir = out / shape.name;
+  SkeletonGraph initial = read_skeleton_graph(dir / "skeleton.ply");  // drawn only: no correspondence
+  shape.skeleton = share(Skeleton{.nodes = std::move(initial.nodes), .edges = std::move(initial.edges)});
+  const std::filesystem::path coskeleton_path = dir / "coskeleton.json";
+  CoSkeleton coskeleton;
+  coskeleton.skeleton = read_skeleton(coskeleton_path, shape.vertices, shape.faces);
+  std::ifstream in(coskeleton_path);
+  const auto labels = nlohmann::json::parse(in).at("edge_labels").get<std::vector<int>>();
+  coskeleton.edge_label = Eigen::Map<const Eigen::VectorXi>(labels.data(), static_cast<Eigen::Index>(labels.size()));
+  shape.coskeleton = share(std::move(coskeleton));
+  const Eigen::VectorXi input_labels = read_segmentation(dir / "labels.seg", {.expected_faces = raw.F.rows()});
+  Segmentation segmentation{.face_label = Eigen::VectorXi::Zero(shape.faces)};
+  for (Eigen::Index f = 0; f < input_labels.size(); ++f)
+    segmentation.face_label(shape.input_face(f)) = input_labels(f);
+  shape.segmentation = share(std::move(segmentation));
+  return shape;
+}
+
+// Rank 0 of an MPI run: the whole family's report from the merged family.json, the files every
+// rank wrote, and the family clustering rank 0 computed.
+void write_mpi_report(const std::filesystem::path& out, const nlohmann::json& family,
+                      const MpiFamilyResult& mpi, const PipelineParams& params, const RunOptions& options,
+                      double wall_seconds) {
+  FamilyResult result;
+  result.expected_shapes = mpi.local.expected_shapes;
+  result.clustering = mpi.family_clustering;
+  result.clustering.alpha = mpi.local.clustering.alpha;
+  result.wall_seconds = wall_seconds;
+  for (const auto& [stage, seconds] : family.at("timings").items())
+    if (stage != "wall") result.stage_seconds[stage] = seconds.get<double>();
+  for (const auto& f : family.at("failures"))
+    result.failures.push_back({.name = f.at("name").get<std::string>(),
+                               .path = f.at("path").get<std::string>(),
+                               .stage = f.at("stage").get<std::string>(),
+                               .error = f.at("error").get<std::string>(),
+                               .message = f.at("message").get<std::string>()});
+  ReportParams report_params{};
+  ReportPictures pictures(report_params.images, !options.truth.empty());
+  for (const auto& entry : family.at("shapes")) {
+    try {
+      ShapeOutcome shape = load_finished_shape(out, entry, params);
+      pictures.add(shape);
+      shape.mesh.reset();
+      result.shapes.push_back(std::move(shape));
+    } catch (const std::exception& e) {  // the shape's files are there; only its picture is lost
+      std::cerr << "cosk run: report: " << entry.value("name", std::string("?")) << ": " << e.what() << '\n';
+    }
+  }
+  write_report_html(out, result, pictures, params, report_params, options.truth);
+}
+
 // `cosk run --mpi` under mpirun: every rank runs its share of the shapes; rank 0 writes
 // family.json for the whole family.
 int run_mpi(const RunOptions& options, const PipelineParams& params,
             const std::vector<std::filesystem::path>& files) {
   MpiSession session;
+  const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path out = options.out;
   Tracer tracer;
   GraphOptions graph{.threads = options.threads,
@@ -134,6 +255,8 @@ int run_mpi(const RunOptions& options, const PipelineParams& params,
   if (session.rank() == 0) {
     std::filesystem::create_directories(out);
     std::ofstream(out / "family.json") << merged;
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+    write_mpi_report(out, nlohmann::json::parse(merged), result, params, options, wall.count());
     std::cout << "cosk run: " << result.ranks << " ranks, " << result.total_failures
               << " failed, C = " << result.local.clustering.parts << ", results in " << options.out << "\n";
   }
@@ -169,32 +292,9 @@ int run(const RunOptions& options) {
   const std::filesystem::path out = options.out;
   FamilyResult result;
   Tracer tracer;
-  // The report's pictures, rendered while each shape still holds its mesh.
-  std::map<std::string, ShapeImages> images;
-  std::mutex images_mutex;
   ReportParams report_params{};
-  std::map<std::string, ScoredShape> scored;
-  double render_seconds = 0.0;  // summed over shapes
-  auto keep_images = [&](const ShapeOutcome& shape) {
-    if (!shape.mesh) return;  // nothing to draw: the report shows the shape's counts only
-    const auto start = std::chrono::steady_clock::now();
-    ShapeImages pics = render_shape_images(shape, report_params.images);
-    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-    ScoredShape sc;
-    if (!options.truth.empty() && shape.mesh && shape.segmentation) {
-      const Eigen::VectorXd area = face_areas(*shape.mesh);
-      sc.predicted.resize(shape.input_face.size());
-      sc.area.resize(shape.input_face.size());
-      for (Eigen::Index f = 0; f < shape.input_face.size(); ++f) {
-        sc.predicted(f) = shape.segmentation->face_label(shape.input_face(f));
-        sc.area(f) = area(shape.input_face(f));
-      }
-    }
-    const std::lock_guard lock(images_mutex);
-    images.emplace(shape.name, std::move(pics));
-    if (sc.predicted.size() > 0) scored.emplace(shape.name, std::move(sc));
-    render_seconds += took.count();
-  };
+  ReportPictures pictures(report_params.images, !options.truth.empty());
+  auto keep_images = [&pictures](const ShapeOutcome& shape) { pictures.add(shape); };
   if (options.engine == "sequential") {
     result = run_family_sequential(files, params);
     for (const ShapeOutcome& shape : result.shapes) {
@@ -217,13 +317,7 @@ int run(const RunOptions& options) {
   for (const ShapeFailure& failure : result.failures) std::cerr << failure_line(failure) << '\n';
   nlohmann::json extra = {{"engine", options.engine}};
   write_family_json(out, result, params, extra);
-  if (!options.truth.empty()) score(options.truth, scored, report_params);
-  const auto report_start = std::chrono::steady_clock::now();
-  write_report(out / "report.html", result, images, params, report_params);
-  const std::chrono::duration<double> report_took = std::chrono::steady_clock::now() - report_start;
-  std::cout << "cosk run: report.html " << std::filesystem::file_size(out / "report.html") / 1024
-            << " KiB; renders " << render_seconds << " s (summed over shapes), page " << report_took.count()
-            << " s\n";
+  write_report_html(out, result, pictures, params, report_params, options.truth);
   if (!options.trace.empty()) tracer.write(options.trace);
   if (!options.dot.empty()) {
     std::ofstream dot(options.dot);

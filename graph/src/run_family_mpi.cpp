@@ -161,7 +161,7 @@ std::vector<char> scatter_bytes(const std::vector<std::vector<char>>& parts, int
 FamilyClustering distributed_cluster(
     const std::vector<std::string>& names, const std::vector<EdgeHistograms>& histograms,
     const std::function<FamilyClustering(const std::vector<std::string>&, const std::vector<EdgeHistograms>&)>& cluster,
-    int rank, int ranks) {
+    int rank, int ranks, FamilyClustering& whole_family) {
   Buffer out;
   out.put<std::int64_t>(static_cast<std::int64_t>(names.size()));
   for (size_t i = 0; i < names.size(); ++i) {
@@ -214,6 +214,7 @@ FamilyClustering distributed_cluster(
       }
       replies[static_cast<size_t>(r)] = std::move(reply.bytes());
     }
+    if (error.empty()) whole_family = std::move(clustering);
   }
   const std::vector<char> mine = scatter_bytes(replies, rank, ranks);
   Reader in(mine.data(), mine.size());
@@ -251,12 +252,12 @@ MpiFamilyResult run_family_mpi(const std::vector<std::filesystem::path>& meshes,
   std::optional<FamilyClustering> family;
   steps.cluster = [&](const std::vector<std::string>& names, const std::vector<EdgeHistograms>& histograms) {
     joined = true;
-    family = distributed_cluster(names, histograms, cluster, out.rank, out.ranks);
+    family = distributed_cluster(names, histograms, cluster, out.rank, out.ranks, out.family_clustering);
     return *family;
   };
   out.local = run_family_pipeline(mine, params, steps, options);
   // A rank none of whose shapes reached the barrier still takes part in the collective.
-  if (!joined) family = distributed_cluster({}, {}, cluster, out.rank, out.ranks);
+  if (!joined) family = distributed_cluster({}, {}, cluster, out.rank, out.ranks, out.family_clustering);
   out.local.clustering.alpha = family->alpha;
   out.local.clustering.parts = family->parts;
   out.local.clustering.iterations = family->iterations;

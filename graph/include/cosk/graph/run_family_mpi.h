@@ -45,6 +45,9 @@ struct MpiFamilyResult {
   int rank = 0;         ///< this process's rank in MPI_COMM_WORLD
   int ranks = 1;        ///< number of ranks
   int total_failures = 0;  ///< failures summed over all ranks (the same on every rank)
+  /// Rank 0 only (empty elsewhere): the whole family's clustering, edge labels and embedding of
+  /// every shape that reached the barrier on any rank, in name order (for the report).
+  FamilyClustering family_clustering;
 };
 
 /// Runs the family over MPI_COMM_WORLD (MPI must be initialised by the caller). Every rank must
