@@ -130,4 +130,8 @@ TEST(ClusterFamily, OverClusteringMergesBackToCPartsWithEveryLinkage) {
     EXPECT_GE(family_purity(fc, fam, 3), 0.9) << static_cast<int>(linkage);
     EXPECT_EQ(fc.embedding.cols(), 3);
   }
+  const FamilyClustering sparse = cluster_family(  // kNN-sparse affinities merge the same way
+      fam.shapes, {.parts = 3, .dense_max_rows = 0, .kernel = AffinityKernel::paper_linear,
+                   .overcluster = 2.0, .linkage = MergeLinkage::single});
+  EXPECT_GE(family_purity(sparse, fam, 3), 0.9);
 }

@@ -11,39 +11,47 @@
 namespace cosk {
 namespace {
 
-// W(a,b) for every pair of clusters under `linkage`, W = sum_k alpha_k W_k.
-Eigen::MatrixXd cluster_association(const Affinities& A, const std::array<double, descriptor_count>& alpha,
-                                    const Eigen::VectorXi& labels, int clusters,
-                                    MergeLinkage linkage) {
-  const Eigen::Index m = A.rows;
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(clusters, clusters);
-  if (linkage == MergeLinkage::single) {
-    // max over pairs of the aggregated affinity
-    for (Eigen::Index i = 0; i < m; ++i) {
-      Eigen::VectorXd row = Eigen::VectorXd::Zero(m);
-      for (int k = 0; k < descriptor_count; ++k) {
-        if (!(alpha[k] > 0.0)) continue;
-        if (A.is_sparse)
-          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A.sparse[k], i); it; ++it)
-            row(it.col()) += alpha[k] * it.value();
-        else
-          row += alpha[k] * A.dense[k].col(i);
-      }
-      for (Eigen::Index j = 0; j < m; ++j) {
-        double& s = S(labels(i), labels(j));
-        s = std::max(s, row(j));
-      }
-    }
-    return S;
-  }
-  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(m, clusters);
-  for (Eigen::Index i = 0; i < m; ++i) Z(i, labels(i)) = 1.0;
+// W = sum_k alpha_k W_k, aggregated once for the merging (dense or sparse, as A is).
+struct AggregatedAffinity {
+  Eigen::MatrixXd dense;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> sparse;
+  bool is_sparse = false;
+};
+
+AggregatedAffinity aggregate(const Affinities& A, const std::array<double, descriptor_count>& alpha) {
+  AggregatedAffinity W;
+  W.is_sparse = A.is_sparse;
+  if (A.is_sparse) W.sparse.resize(A.rows, A.rows);
+  else W.dense = Eigen::MatrixXd::Zero(A.rows, A.rows);
   for (int k = 0; k < descriptor_count; ++k) {
     if (!(alpha[k] > 0.0)) continue;
-    const Eigen::MatrixXd WZ = A.is_sparse ? Eigen::MatrixXd(A.sparse[k] * Z) : Eigen::MatrixXd(A.dense[k] * Z);
-    S.noalias() += alpha[k] * (Z.transpose() * WZ);
+    if (A.is_sparse) W.sparse += alpha[k] * A.sparse[k];
+    else W.dense += alpha[k] * A.dense[k];
   }
-  const Eigen::VectorXd n = Z.colwise().sum().transpose();
+  return W;
+}
+
+// Association of every pair of clusters under `linkage`. O(nonzeros of W) per call.
+Eigen::MatrixXd cluster_association(const AggregatedAffinity& W, const Eigen::VectorXi& labels,
+                                    int clusters, MergeLinkage linkage) {
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(clusters, clusters);
+  const auto visit = [&](auto&& f) {
+    if (W.is_sparse) {
+      for (Eigen::Index i = 0; i < W.sparse.outerSize(); ++i)
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(W.sparse, i); it; ++it)
+          f(labels(i), labels(it.col()), it.value());
+    } else {
+      for (Eigen::Index j = 0; j < W.dense.cols(); ++j)
+        for (Eigen::Index i = 0; i < W.dense.rows(); ++i) f(labels(i), labels(j), W.dense(i, j));
+    }
+  };
+  if (linkage == MergeLinkage::single) {
+    visit([&](int a, int b, double w) { S(a, b) = std::max(S(a, b), w); });
+    return S;
+  }
+  visit([&](int a, int b, double w) { S(a, b) += w; });
+  Eigen::VectorXd n = Eigen::VectorXd::Zero(clusters);
+  for (Eigen::Index i = 0; i < labels.size(); ++i) n(labels(i)) += 1.0;
   Eigen::MatrixXd out(clusters, clusters);
   for (int a = 0; a < clusters; ++a)
     for (int b = 0; b < clusters; ++b)
@@ -56,8 +64,9 @@ Eigen::MatrixXd cluster_association(const Affinities& A, const std::array<double
 // Greedy agglomeration of `from` clusters into `to`: merge the most associated pair, recompute.
 Eigen::VectorXi merge_clusters(const Affinities& A, const std::array<double, descriptor_count>& alpha,
                                Eigen::VectorXi labels, int from, int to, MergeLinkage linkage) {
+  const AggregatedAffinity W = aggregate(A, alpha);
   for (int count = from; count > to; --count) {
-    const Eigen::MatrixXd S = cluster_association(A, alpha, labels, count, linkage);
+    const Eigen::MatrixXd S = cluster_association(W, labels, count, linkage);
     int best_a = 0, best_b = 1;
     double best = -1.0;
     for (int a = 0; a < count; ++a)
