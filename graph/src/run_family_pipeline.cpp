@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -80,9 +81,12 @@ struct DescriptorToken {
   Handoff handoff;  // last: see Handoff
 };
 
+// The shapes that reached the barrier, name order. Shared, not copied: TBB copies every message
+// into the task that consumes it, and the family is the one large message; the nodes it passes
+// through (cluster, then scatter) use it one after the other.
 struct Family {
-  std::vector<Token> shapes;  // reached the barrier, name order
-  Handoff handoff;            // last: see Handoff
+  std::shared_ptr<std::vector<Token>> shapes = std::make_shared<std::vector<Token>>();
+  Handoff handoff;  // last: see Handoff
 };
 
 int key_of(const Token& t) { return t.index; }
@@ -305,17 +309,17 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       if (arrivals == total) {
         Family family;
         for (auto& slot : arrived)
-          if (slot) family.shapes.push_back(std::move(*slot));
+          if (slot) family.shapes->push_back(std::move(*slot));
         std::get<0>(ports).try_put(std::move(family));
       }
     }));
 
-    flow::function_node<Family, Family> cluster(g, flow::serial, handed_off([&](Family family) {
-      if (family.shapes.empty() || stage.cancelled()) return family;
+    flow::function_node<Family, Family> cluster(g, flow::serial, handed_off([&](const Family& family) {
+      if (family.shapes->empty() || stage.cancelled()) return family;
       std::vector<std::string> names;
       std::vector<EdgeHistograms> all;
-      all.reserve(family.shapes.size());
-      for (const Token& t : family.shapes) {
+      all.reserve(family.shapes->size());
+      for (const Token& t : *family.shapes) {
         names.push_back(t.shape.name);
         all.push_back(*t.shape.histograms);
       }
@@ -323,17 +327,17 @@ FamilyResult run_family_pipeline(const std::vector<fs::path>& meshes, const Pipe
       result.clustering = steps.cluster(names, all);
       result.stage_seconds["cluster"] += std::chrono::duration<double>(Clock::now() - start).count();
       if (options.tracer) options.tracer->record("cluster", "", start);
-      for (size_t id = 0; id < family.shapes.size(); ++id)
-        family.shapes[id].shape.cluster_labels = result.clustering.edge_labels[id];
+      for (size_t id = 0; id < family.shapes->size(); ++id)
+        (*family.shapes)[id].shape.cluster_labels = result.clustering.edge_labels[id];
       return family;
     }));
 
     // --- per shape, after the barrier --------------------------------------------------------------
     using ScatterNode = flow::multifunction_node<Family, std::tuple<Token>>;
-    ScatterNode scatter(g, flow::serial, handed_off([&](Family family, ScatterNode::output_ports_type& ports) {
-      for (Token& t : family.shapes) {
+    ScatterNode scatter(g, flow::serial, handed_off([&](const Family& family, ScatterNode::output_ports_type& ports) {
+      for (Token& t : *family.shapes) {
         t.start = Clock::now();
-        if (family.shapes.size() && result.clustering.edge_labels.empty())
+        if (!family.shapes->empty() && result.clustering.edge_labels.empty())
           t.failure = StageRunner::cancelled_failure(t.shape.path, "cluster");
         std::get<0>(ports).try_put(std::move(t));
       }

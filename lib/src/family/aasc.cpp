@@ -19,15 +19,17 @@ namespace {
 constexpr int K = descriptor_count;
 using Weights = std::array<double, K>;
 
-// y = diag(s) W diag(s) x, row by row (each output entry computed independently).
+// y = diag(s) W diag(s) x, row by row (each output entry computed independently). Dense: W is
+// the aggregated matrix. Sparse: W = sum_k alpha_k W_k is never formed (it would be a second copy
+// of the five kNN graphs); each row sums its alpha-weighted W_k rows, in k order.
 class NormalisedAffinityOp {
  public:
   using Scalar = double;
+  using Sparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-  NormalisedAffinityOp(const Eigen::MatrixXd* dense,
-                       const Eigen::SparseMatrix<double, Eigen::RowMajor>* sparse,
-                       const Eigen::VectorXd& scale)
-      : dense_(dense), sparse_(sparse), scale_(scale), z_(scale.size()) {}
+  NormalisedAffinityOp(const Eigen::MatrixXd* dense, const std::array<Sparse, K>* sparse,
+                       const Weights& alpha, const Eigen::VectorXd& scale)
+      : dense_(dense), sparse_(sparse), alpha_(alpha), scale_(scale), z_(scale.size()) {}
 
   [[nodiscard]] Eigen::Index rows() const { return scale_.size(); }
   [[nodiscard]] Eigen::Index cols() const { return scale_.size(); }
@@ -42,10 +44,13 @@ class NormalisedAffinityOp {
                           if (dense_ != nullptr) {
                             acc = dense_->col(i).dot(z_);  // symmetric: column i = row i
                           } else {
-                            for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(
-                                     *sparse_, i);
-                                 it; ++it)
-                              acc += it.value() * z_(it.col());
+                            for (int k = 0; k < K; ++k) {
+                              if (!(alpha_[k] > 0.0)) continue;
+                              double row = 0.0;
+                              for (Sparse::InnerIterator it((*sparse_)[k], i); it; ++it)
+                                row += it.value() * z_(it.col());
+                              acc += alpha_[k] * row;
+                            }
                           }
                           y_out[i] = scale_(i) * acc;
                         }
@@ -54,7 +59,8 @@ class NormalisedAffinityOp {
 
  private:
   const Eigen::MatrixXd* dense_;
-  const Eigen::SparseMatrix<double, Eigen::RowMajor>* sparse_;
+  const std::array<Sparse, K>* sparse_;
+  Weights alpha_;
   Eigen::VectorXd scale_;
   mutable Eigen::VectorXd z_;
 };
@@ -74,18 +80,13 @@ Embedding embed(const Affinities& A, const Weights& alpha,
   const double regulariser = 1e-12 * std::max(degree.mean(), 1e-300);
   const Eigen::VectorXd scale = (degree.array() + regulariser).rsqrt().matrix();
 
-  Eigen::SparseMatrix<double, Eigen::RowMajor> sparse_W;
-  if (A.is_sparse) {
-    sparse_W.resize(m, m);
-    for (int k = 0; k < K; ++k)
-      if (alpha[k] > 0.0) sparse_W += alpha[k] * A.sparse[k];
-  } else {
+  if (!A.is_sparse) {
     dense_W.setZero(m, m);  // the buffer is reused across iterations
     for (int k = 0; k < K; ++k)
       if (alpha[k] > 0.0) dense_W += alpha[k] * A.dense[k];
   }
-  NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W, A.is_sparse ? &sparse_W : nullptr,
-                          scale);
+  NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W, A.is_sparse ? &A.sparse : nullptr,
+                          alpha, scale);
 
   const int nev = params.clusters;
   const int ncv = static_cast<int>(std::min<Eigen::Index>(m, std::max(2 * nev + 10, 30)));
