@@ -6,7 +6,7 @@
 # Generates COUNT shapes (`cosk synth`, seed 1), runs the whole pipeline under
 # `mpirun -np R --oversubscribe` for every R in RANKS with THREADS worker threads per rank, and
 # prints wall time, speed-up over the first R, and whether the outputs equal the first run's byte
-# for byte (every file but family.json, whose timings differ). A Release build is expected in
+# for byte (every file but family.json and report.html, which show timings). A Release build is expected in
 # ${BUILD_DIR:-build}. On one small machine, ranks beyond the core count only add overhead: the
 # ratio to read is the one at ranks <= cores; on a cluster use srun / a hostfile (README).
 set -euo pipefail
@@ -37,7 +37,7 @@ for r in $ranks; do
   if [[ -z $first ]]; then
     first=$out base=$wall same="(reference)"
   else
-    same=$(diff -rq -x family.json "$first" "$out" >/dev/null && echo yes || echo NO)
+    same=$(diff -rq -x family.json -x report.html "$first" "$out" >/dev/null && echo yes || echo NO)
   fi
   printf "%-6s %-8s %10.1f %8.2f  %s\n" "$r" "$threads" "$wall" "$(awk -v a="$base" -v b="$wall" 'BEGIN { print a / b }')" "$same"
 done
