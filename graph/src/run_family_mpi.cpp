@@ -287,6 +287,9 @@ std::string gather_family_json(const std::string& local_json) {
     for (const auto& f : j.at("failures")) failures.push_back(f);
     for (const auto& [stage, seconds] : j.at("timings").items())
       timings[stage] = timings.value(stage, 0.0) + seconds.get<double>();
+    if (j.contains("cache") && merged.contains("cache") && &part != &parts[0])
+      for (const char* count : {"hits", "write_failures"})
+        merged["cache"][count] = merged["cache"][count].get<int>() + j["cache"][count].get<int>();
   }
   std::sort(shapes.begin(), shapes.end(), by_name);
   std::sort(failures.begin(), failures.end(), by_name);

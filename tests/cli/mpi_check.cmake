@@ -1,4 +1,4 @@
-# cosk run --mpi under mpirun on 2 and 3 ranks gives the same files as one process.
+# cosk run --mpi under mpirun on 2 and 3 ranks gives the same files as one process, also from --cache.
 #   cmake -DCOSK=<cosk> -DMPIEXEC=<mpirun> -DDIR=<scratch> -P mpi_check.cmake
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
@@ -67,6 +67,31 @@ foreach(np 2 3)
     string(JSON b GET "${multi}" ${key})
     if(NOT a STREQUAL b)
       message(FATAL_ERROR "family.json '${key}' differs between 1 process and ${np} ranks")
+    endif()
+  endforeach()
+endforeach()
+
+# with --cache, a second run on 2 ranks reuses every shape (hits summed over the ranks) and
+# gives the same files
+foreach(pass 1 2)
+  execute_process(COMMAND "${MPIEXEC}" --oversubscribe -np 2 "${COSK}" run "${DIR}/family" --parts 5 --seed 1
+                          --threads 1 --mpi --cache "${DIR}/cache" --out "${DIR}/cached${pass}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "mpirun --cache pass ${pass}: exit ${rc}\n${out}\n${err}")
+  endif()
+endforeach()
+file(READ "${DIR}/cached2/family.json" cached)
+string(JSON hits GET "${cached}" cache hits)
+if(NOT hits EQUAL 5)
+  message(FATAL_ERROR "second --cache run on 2 ranks: ${hits} cache hits, expected 5")
+endif()
+foreach(name ${shapes})
+  foreach(file skeleton.ply coskeleton.ply labels.seg segmented.ply)
+    file(SHA256 "${DIR}/single/${name}/${file}" a)
+    file(SHA256 "${DIR}/cached2/${name}/${file}" b)
+    if(NOT a STREQUAL b)
+      message(FATAL_ERROR "${name}/${file} differs between one process and a cached 2-rank run")
     endif()
   endforeach()
 endforeach()
