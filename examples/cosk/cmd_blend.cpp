@@ -52,14 +52,8 @@ BlendSource load_member(const fs::path& run_dir, const nlohmann::json& shape) {
   const fs::path mesh_path = shape.at("path").get<std::string>();
   source.mesh = validate_mesh(read_mesh(mesh_path), mesh_path.filename().string());
   const fs::path skeleton_path = run_dir / source.name / "coskeleton.json";
-  source.coskeleton.skeleton = read_skeleton(skeleton_path, static_cast<int>(source.mesh.V.rows()),
-                                             static_cast<int>(source.mesh.F.rows()));
-  const nlohmann::json json = read_json(skeleton_path);
-  if (!json.contains("edge_labels")) throw InvalidInput(skeleton_path.string() + ": no edge_labels");
-  const auto labels = json.at("edge_labels").get<std::vector<int>>();
-  source.coskeleton.edge_label = Eigen::Map<const Eigen::VectorXi>(labels.data(), static_cast<Eigen::Index>(labels.size()));
-  if (source.coskeleton.edge_label.size() != source.coskeleton.skeleton.edges.rows())
-    throw InvalidInput(skeleton_path.string() + ": edge_labels do not match the edges");
+  source.coskeleton = read_coskeleton(skeleton_path, static_cast<int>(source.mesh.V.rows()),
+                                      static_cast<int>(source.mesh.F.rows()));
   const Eigen::VectorXi& face_to_edge = source.coskeleton.skeleton.face_to_edge;
   if (face_to_edge.size() != source.mesh.F.rows())
     throw InvalidInput(skeleton_path.string() + ": face_to_edge does not match " + mesh_path.string());

@@ -186,13 +186,7 @@ ShapeOutcome load_finished_shape(const std::filesystem::path& out, const nlohman
   const std::filesystem::path dir = out / shape.name;
   SkeletonGraph initial = read_skeleton_graph(dir / "skeleton.ply");  // drawn only: no correspondence
   shape.skeleton = share(Skeleton{.nodes = std::move(initial.nodes), .edges = std::move(initial.edges)});
-  const std::filesystem::path coskeleton_path = dir / "coskeleton.json";
-  CoSkeleton coskeleton;
-  coskeleton.skeleton = read_skeleton(coskeleton_path, shape.vertices, shape.faces);
-  std::ifstream in(coskeleton_path);
-  const auto labels = nlohmann::json::parse(in).at("edge_labels").get<std::vector<int>>();
-  coskeleton.edge_label = Eigen::Map<const Eigen::VectorXi>(labels.data(), static_cast<Eigen::Index>(labels.size()));
-  shape.coskeleton = share(std::move(coskeleton));
+  shape.coskeleton = share(read_coskeleton(dir / "coskeleton.json", shape.vertices, shape.faces));
   const Eigen::VectorXi input_labels = read_segmentation(dir / "labels.seg", {.expected_faces = raw.F.rows()});
   Segmentation segmentation{.face_label = Eigen::VectorXi::Zero(shape.faces)};
   for (Eigen::Index f = 0; f < input_labels.size(); ++f)

@@ -281,16 +281,18 @@ std::string gather_family_json(const std::string& local_json) {
   };
   std::vector<nlohmann::json> shapes, failures;
   nlohmann::json timings = nlohmann::json::object();
+  nlohmann::json cache_counts = nlohmann::json::object();
   for (const auto& part : parts) {
     const nlohmann::json j = nlohmann::json::parse(std::string(part.begin(), part.end()));
     for (const auto& s : j.at("shapes")) shapes.push_back(s);
     for (const auto& f : j.at("failures")) failures.push_back(f);
     for (const auto& [stage, seconds] : j.at("timings").items())
       timings[stage] = timings.value(stage, 0.0) + seconds.get<double>();
-    if (j.contains("cache") && merged.contains("cache") && &part != &parts[0])
+    if (j.contains("cache"))  // summed over the ranks, like the timings
       for (const char* count : {"hits", "write_failures"})
-        merged["cache"][count] = merged["cache"][count].get<int>() + j["cache"][count].get<int>();
+        cache_counts[count] = cache_counts.value(count, 0) + j["cache"][count].get<int>();
   }
+  if (merged.contains("cache")) merged["cache"].update(cache_counts);
   std::sort(shapes.begin(), shapes.end(), by_name);
   std::sort(failures.begin(), failures.end(), by_name);
   merged["shapes"] = shapes;

@@ -44,6 +44,18 @@ TEST(SkeletonIo, JsonRoundTrip) {
   expect_same(s, read_skeleton(dir / "s.json", 6, 5));
 }
 
+TEST(SkeletonIo, CoSkeletonJsonCarriesItsEdgeLabels) {
+  const fs::path dir = test::scratch_dir();
+  const Skeleton s = sample();
+  const Eigen::VectorXi labels = (Eigen::VectorXi(3) << 2, 0, 1).finished();
+  write_skeleton_json(dir / "c.json", s, &labels);
+  const CoSkeleton c = read_coskeleton(dir / "c.json", 6, 5);
+  expect_same(s, c.skeleton);
+  EXPECT_EQ(c.edge_label, labels);
+  write_skeleton_json(dir / "plain.json", s);  // no labels: not a co-skeleton
+  EXPECT_THROW(read_coskeleton(dir / "plain.json"), InvalidInput);
+}
+
 TEST(SkeletonIo, PlyWithCorrRoundTrip) {
   const fs::path dir = test::scratch_dir();
   const Skeleton s = sample();

@@ -501,4 +501,12 @@ Skeleton read_skeleton(const fs::path& path, int expected_vertices, int expected
   return s;
 }
 
+CoSkeleton read_coskeleton(const fs::path& path, int expected_vertices, int expected_faces) {
+  CoSkeleton c;
+  c.skeleton = read_skeleton(path, expected_vertices, expected_faces);
+  c.edge_label = read_skeleton_graph(path).edge_labels;  // checked against the edges there
+  if (c.edge_label.size() == 0) throw InvalidInput(path.string() + ": no edge_labels");
+  return c;
+}
+
 }  // namespace cosk

@@ -59,4 +59,10 @@ SkeletonGraph read_skeleton_graph(const std::filesystem::path& path);
 Skeleton read_skeleton(const std::filesystem::path& path, int expected_vertices = -1,
                        int expected_faces = -1);
 
+/// Reads a co-skeleton as `cosk run` writes it (`coskeleton.json`): `read_skeleton` with the same
+/// checks, plus its per-edge labels. \throws as `read_skeleton`, and InvalidInput when the file
+/// has no edge labels.
+CoSkeleton read_coskeleton(const std::filesystem::path& path, int expected_vertices = -1,
+                           int expected_faces = -1);
+
 }  // namespace cosk
