@@ -4,6 +4,7 @@
 //   and synthetic tripods at several sizes
 //     -> cosk extract_skeleton_mcf (1 thread, all threads)  |  CGAL MCF (when installed)
 //     -> table: time ratio, leaves, cycles vs genus, nodes inside, symmetric distance to CGAL
+//        (and the same table for the mesh-contraction skeleton, compared with CGAL's MCF)
 //
 // Before the Google Benchmark runs, a table of quality measures is printed (one run per mesh
 // and method; set COSK_SKELETON_BENCH_TABLE=0 to skip it).
@@ -14,6 +15,7 @@
 #include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>
+#include <cosk/skeleton/extract_skeleton_contraction.h>
 #include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
@@ -194,8 +196,17 @@ Seconds seconds(F&& f) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
 }
 
-void print_table() {
-  std::printf("\n%-14s %7s | %8s %8s %6s | %5s %5s %4s %5s %7s | %5s %5s %7s | %7s\n", "mesh", "faces",
+enum class Method { mcf, contraction };
+
+Skeleton our_skeleton(const Shape& s, Method method) {
+  return method == Method::mcf ? extract_skeleton_mcf(s.mesh, {.name = s.name})
+                               : extract_skeleton_contraction(s.mesh, {.name = s.name});
+}
+
+/// One row per mesh: our skeleton by `method` (one thread) beside CGAL's MCF skeleton.
+void print_table(Method method) {
+  std::printf("\n%s skeleton vs CGAL's MCF skeleton\n", method == Method::mcf ? "MCF" : "Mesh-contraction");
+  std::printf("%-14s %7s | %8s %8s %6s | %5s %5s %4s %5s %7s | %5s %5s %7s | %7s\n", "mesh", "faces",
               "cosk cpu", "cgal cpu", "ratio", "leaf", "cgalL", "cyc", "genus", "edges*", "in%", "cgal%",
               "conn", "dist%");
   double worst_ratio = 0, sum_ratio_log = 0, sum_in = 0, worst_in = 1, sum_leaf_diff = 0, sum_dist = 0;
@@ -205,7 +216,7 @@ void print_table() {
     Seconds t_ours;
     {
       oneapi::tbb::global_control one(oneapi::tbb::global_control::max_allowed_parallelism, 1);
-      t_ours = seconds([&] { ours = extract_skeleton_mcf(s.mesh, {.name = s.name}); });
+      t_ours = seconds([&] { ours = our_skeleton(s, method); });
     }
     const Skeleton res = resample_skeleton(ours, {.target_edges = 100});
     const Graph g{ours.nodes, ours.edges};
@@ -275,7 +286,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "note: no Princeton meshes under %s (unpack ../shared/data/psb/*.tar.gz there "
                          "or set COSK_PSB_DIR)\n", psb_root().c_str());
   const char* table = std::getenv("COSK_SKELETON_BENCH_TABLE");
-  if (!table || std::string(table) != "0") print_table();
+  if (!table || std::string(table) != "0") {
+    print_table(Method::mcf);
+    print_table(Method::contraction);
+  }
   const int all = oneapi::tbb::info::default_concurrency();
   for (const Shape& s : all_shapes()) {
     benchmark::RegisterBenchmark(("CoskMcf/1thread/" + s.name).c_str(), BM_CoskMcf, &s, 1)

@@ -9,6 +9,7 @@ set(COSK_CORE_SOURCES
   src/mesh/mesh_info.cpp
   src/mesh/detail/surface.cpp
   src/mesh/points_inside_mesh.cpp
+  src/mesh/points_inside_closed_mesh.cpp
   src/mesh/input_face_map.cpp
 
   # io/

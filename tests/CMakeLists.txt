@@ -74,6 +74,7 @@ cosk_add_test(test_skeleton
   skeleton/feature_transform_test.cpp
   skeleton/extract_skeleton_contraction_test.cpp
   mesh/points_inside_mesh_test.cpp
+  mesh/points_inside_closed_mesh_test.cpp
 )
 
 # descriptors

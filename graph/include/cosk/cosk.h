@@ -21,6 +21,7 @@
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
 #include <cosk/mesh/mesh_info.h>
+#include <cosk/mesh/points_inside_closed_mesh.h>
 #include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/mesh/validate_mesh.h>

@@ -3,7 +3,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
-#include <cosk/mesh/points_inside_mesh.h>
+#include <cosk/mesh/points_inside_closed_mesh.h>
 #include <cosk/skeleton/collapse_to_graph.h>
 
 #include <Eigen/SparseCholesky>
@@ -310,7 +310,7 @@ Skeleton extract_skeleton_contraction(const Mesh& mesh, const ContractionParams&
       // the refined toward the contracted position, the centroid of the node's original
       // vertices, and from that centroid toward the contracted position; first one inside wins.
       const Mesh shape{original, work.F};
-      const std::vector<bool> inside = points_inside_mesh(shape, skeleton.nodes);
+      const std::vector<bool> inside = points_inside_closed_mesh(shape, skeleton.nodes);
       std::vector<Eigen::Index> outside;
       for (Eigen::Index n = 0; n < nn; ++n)
         if (!inside[static_cast<size_t>(n)]) outside.push_back(n);
@@ -333,7 +333,7 @@ Skeleton extract_skeleton_contraction(const Mesh& mesh, const ContractionParams&
         }
         candidates.row(row + steps) = middle;
       }
-      const std::vector<bool> ok = points_inside_mesh(shape, candidates);
+      const std::vector<bool> ok = points_inside_closed_mesh(shape, candidates);
       for (size_t k = 0; k < outside.size(); ++k)
         for (int t = 0; t < per_node; ++t)
           if (ok[k * per_node + static_cast<size_t>(t)]) {

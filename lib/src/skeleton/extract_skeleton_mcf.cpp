@@ -2,6 +2,7 @@
 
 #include <cosk/core/errors.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/mesh/points_inside_closed_mesh.h>
 
 #include <cosk/skeleton/collapse_to_graph.h>
 
@@ -155,6 +156,49 @@ double total_area(const OMesh& m) {
   return a;
 }
 
+/// The live vertices and faces of `m` as compact arrays; `compact` maps OpenMesh vertex indices
+/// to rows of V (-1 for deleted vertices).
+Mesh compact_mesh(const OMesh& m, std::vector<int>& compact) {
+  compact.assign(m.n_vertices(), -1);
+  int count = 0;
+  for (auto v : m.vertices()) compact[static_cast<size_t>(v.idx())] = count++;
+  Mesh out;
+  out.V.resize(count, 3);
+  for (auto v : m.vertices()) out.V.row(compact[static_cast<size_t>(v.idx())]) = to_eigen(m.point(v)).transpose();
+  out.F.resize(static_cast<Eigen::Index>(m.n_faces()), 3);
+  Eigen::Index nf = 0;
+  for (auto f : m.faces()) {
+    int k = 0;
+    for (auto v : m.fv_range(f)) out.F(nf, k++) = compact[static_cast<size_t>(v.idx())];
+    ++nf;
+  }
+  out.F.conservativeResize(nf, 3);
+  return out;
+}
+
+/// Which free vertices are attracted to their medial point: original vertices whose medial point
+/// is still strictly inside the current (contracted) surface, as in CGAL. Once a region has thinned
+/// onto its medial sheet the points of the sheet are no longer inside it; releasing them lets the
+/// flow collapse the sheet to a curve instead of holding it open (on FourLeg 381: 12 iterations
+/// instead of 53, the same count as CGAL's).
+std::vector<char> attracted_vertices(const Flow& s, const std::vector<int>& free_vertices) {
+  std::vector<char> attracted(free_vertices.size(), 0);
+  std::vector<int> candidates;
+  for (size_t i = 0; i < free_vertices.size(); ++i)
+    if (s.has_pole[static_cast<size_t>(free_vertices[i])]) candidates.push_back(static_cast<int>(i));
+  if (candidates.empty()) return attracted;
+  std::vector<int> compact;
+  const Mesh current = compact_mesh(s.m, compact);
+  MatX3d poles(static_cast<Eigen::Index>(candidates.size()), 3);
+  for (size_t k = 0; k < candidates.size(); ++k)
+    poles.row(static_cast<Eigen::Index>(k)) =
+        s.pole[static_cast<size_t>(free_vertices[static_cast<size_t>(candidates[k])])].transpose();
+  const std::vector<bool> inside = points_inside_closed_mesh(current, poles);
+  for (size_t k = 0; k < candidates.size(); ++k)
+    attracted[static_cast<size_t>(candidates[k])] = inside[k] ? 1 : 0;
+  return attracted;
+}
+
 /// One implicit contraction step.
 void contract_geometry(Flow& s, const McfParams& p) {
   OMesh& m = s.m;
@@ -216,6 +260,8 @@ void contract_geometry(Flow& s, const McfParams& p) {
   // sparsity of L instead of the 2-ring of L^T L (far less fill in the factorisation); a
   // quasi-definite matrix has an LDL^T factorisation under any symmetric ordering.
   const double wh2 = p.omega_h * p.omega_h, wp2 = p.omega_p * p.omega_p;
+  const std::vector<char> attracted =
+      p.medially_centred ? attracted_vertices(s, free_vertices) : std::vector<char>(free_vertices.size(), 0);
   std::vector<Eigen::Triplet<double>> big;
   big.reserve(2 * trip.size() + 2 * static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) big.emplace_back(i, i, -1.0);
@@ -229,7 +275,7 @@ void contract_geometry(Flow& s, const McfParams& p) {
     const int vi = free_vertices[static_cast<size_t>(i)];
     double d = wh2;
     Vec3 b = wh2 * to_eigen(m.point(VH(vi)));
-    if (p.medially_centred && s.has_pole[static_cast<size_t>(vi)]) {
+    if (attracted[static_cast<size_t>(i)]) {
       d += wp2;
       b += wp2 * s.pole[static_cast<size_t>(vi)];
     }
@@ -286,6 +332,7 @@ int collapse_short_edges(Flow& s, double min_len) {
         if (!s.has_pole[ki] ||
             (s.has_pole[gi] && (s.pole[gi] - pk).squaredNorm() < (s.pole[ki] - pk).squaredNorm())) {
           s.pole[ki] = s.pole[gi];
+          s.has_pole[ki] = 1;
         }
       }
       s.parent[gi] = kept.idx();
@@ -405,6 +452,55 @@ int detect_degeneracies(Flow& s, double radius) {
   return count;
 }
 
+/// Moves the nodes of `sk` that lie outside `shape` inside, where it can: toward the mean medial
+/// point of the node's original vertices, then toward their centroid (the first candidate inside
+/// wins, nearest to the node first). On coarse meshes a thin limb's contracted curve can leave
+/// the shape at a bend (FourLeg 386: 22 % of the nodes outside, CGAL's 24 %).
+void move_nodes_inside(Skeleton& sk, const Mesh& shape, const MatX3d& poles, const std::vector<char>& has_pole) {
+  const Eigen::Index nn = sk.nodes.rows(), nv = shape.V.rows();
+  const std::vector<bool> inside = points_inside_closed_mesh(shape, sk.nodes);
+  std::vector<Eigen::Index> outside;
+  for (Eigen::Index n = 0; n < nn; ++n)
+    if (!inside[static_cast<size_t>(n)]) outside.push_back(n);
+  if (outside.empty()) return;
+  MatX3d pole_mean = MatX3d::Zero(nn, 3), centroid = MatX3d::Zero(nn, 3);
+  Eigen::VectorXd pole_count = Eigen::VectorXd::Zero(nn), count = Eigen::VectorXd::Zero(nn);
+  for (Eigen::Index v = 0; v < nv; ++v) {  // vertex order: deterministic sums
+    const int n = sk.vertex_to_node(v);
+    centroid.row(n) += shape.V.row(v);
+    count(n) += 1;
+    if (!has_pole.empty() && has_pole[static_cast<size_t>(v)]) {
+      pole_mean.row(n) += poles.row(v);
+      pole_count(n) += 1;
+    }
+  }
+  constexpr int steps = 4, per_node = 2 * steps;
+  MatX3d candidates(static_cast<Eigen::Index>(outside.size()) * per_node, 3);
+  std::vector<char> usable(static_cast<size_t>(candidates.rows()), 0);
+  for (size_t k = 0; k < outside.size(); ++k) {
+    const Eigen::Index n = outside[k], row = static_cast<Eigen::Index>(k) * per_node;
+    const Eigen::RowVector3d node = sk.nodes.row(n);
+    const std::array<std::pair<Eigen::RowVector3d, bool>, 2> targets = {
+        std::pair{Eigen::RowVector3d(pole_mean.row(n) / std::max(1.0, pole_count(n))), pole_count(n) > 0},
+        std::pair{Eigen::RowVector3d(centroid.row(n) / std::max(1.0, count(n))), count(n) > 0}};
+    for (int t = 0; t < 2; ++t)
+      for (int i = 1; i <= steps; ++i) {
+        const Eigen::Index c = row + t * steps + i - 1;
+        candidates.row(c) = node + (static_cast<double>(i) / steps) * (targets[static_cast<size_t>(t)].first - node);
+        usable[static_cast<size_t>(c)] = targets[static_cast<size_t>(t)].second ? 1 : 0;
+      }
+  }
+  const std::vector<bool> ok = points_inside_closed_mesh(shape, candidates);
+  for (size_t k = 0; k < outside.size(); ++k)
+    for (int t = 0; t < per_node; ++t) {
+      const size_t c = k * per_node + static_cast<size_t>(t);
+      if (usable[c] && ok[c]) {
+        sk.nodes.row(outside[k]) = candidates.row(static_cast<Eigen::Index>(c));
+        break;
+      }
+    }
+}
+
 void check_input(const Mesh& mesh, const McfParams& p) {
   if (mesh.V.rows() < 4 || mesh.F.rows() < 4)
     throw InvalidInput(with_context(p.name, "skeleton (mcf): mesh has fewer than 4 vertices/faces"));
@@ -452,9 +548,15 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
   for (size_t i = 0; i < nv; ++i) s.parent[i] = static_cast<int>(i);
   s.pole.assign(nv, Vec3::Zero());
   s.has_pole.assign(nv, 0);
+  // medial points: for the attraction, and (when the flow is not medially centred too) for
+  // moving nodes that ended outside the shape back in
+  std::vector<char> original_has_pole;
+  MatX3d original_poles;
+  if ((p.medially_centred && p.omega_p > 0) || p.keep_nodes_inside)
+    original_poles = shrinking_ball_poles(unit, p.separation_angle, original_has_pole);
   if (p.medially_centred && p.omega_p > 0) {
-    const MatX3d poles = shrinking_ball_poles(unit, p.separation_angle, s.has_pole);
-    for (size_t i = 0; i < nv; ++i) s.pole[i] = poles.row(static_cast<Eigen::Index>(i));
+    s.has_pole = original_has_pole;
+    for (size_t i = 0; i < nv; ++i) s.pole[i] = original_poles.row(static_cast<Eigen::Index>(i));
   }
 
   const double alpha = p.max_triangle_angle * std::numbers::pi / 180.0;
@@ -475,29 +577,14 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
   }
 
   // contracted mesh -> compact arrays -> 1-D graph
-  std::vector<int> compact(s.m.n_vertices(), -1);
-  int count = 0;
-  for (auto v : s.m.vertices()) compact[static_cast<size_t>(v.idx())] = count++;
-  Mesh contracted;
-  contracted.V.resize(count, 3);
-  for (auto v : s.m.vertices())
-    contracted.V.row(compact[static_cast<size_t>(v.idx())]) = to_eigen(s.m.point(v)).transpose();
-  std::vector<std::array<int, 3>> CF;
-  for (auto f : s.m.faces()) {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (auto v : s.m.fv_range(f)) t[static_cast<size_t>(k++)] = compact[static_cast<size_t>(v.idx())];
-    CF.push_back(t);
-  }
-  contracted.F.resize(static_cast<Eigen::Index>(CF.size()), 3);
-  for (size_t f = 0; f < CF.size(); ++f)
-    contracted.F.row(static_cast<Eigen::Index>(f)) << CF[f][0], CF[f][1], CF[f][2];
+  std::vector<int> compact;
+  const Mesh contracted = compact_mesh(s.m, compact);
   const Skeleton g = collapse_to_graph(contracted, {.name = p.name});
   if (g.nodes.rows() < 2 || g.edges.rows() < 1)
     throw SolverError(with_context(p.name, "mean curvature flow: skeleton degenerated to a point"));
 
   Skeleton sk;
-  sk.nodes = (g.nodes * diag).rowwise() + centre.transpose();
+  sk.nodes = g.nodes;
   sk.edges = g.edges;
   sk.vertex_to_node.resize(static_cast<Eigen::Index>(nv));
   for (size_t i = 0; i < nv; ++i) {
@@ -505,6 +592,8 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
     while (s.parent[static_cast<size_t>(r)] != r) r = s.parent[static_cast<size_t>(r)];
     sk.vertex_to_node(static_cast<Eigen::Index>(i)) = g.vertex_to_node(compact[static_cast<size_t>(r)]);
   }
+  if (p.keep_nodes_inside) move_nodes_inside(sk, unit, original_poles, original_has_pole);
+  sk.nodes = (sk.nodes * diag).rowwise() + centre.transpose();
   return sk;
 }
 

@@ -24,6 +24,7 @@ struct McfParams {
                                       ///< sample is within this angle of the vertex, degrees
   double max_cosine = 0.999;          ///< corner cosines clamped to [-max, max] before cot, and
                                       ///< negative cotangents set to 0 (weights stay >= 0)
+  bool keep_nodes_inside = true;      ///< move nodes that end outside the shape back in (below)
   std::string name;                   ///< shape name used in error messages
 };
 
@@ -35,14 +36,18 @@ struct McfParams {
 /// equations (L^T L + D) V' = D b are solved in their equivalent quasi-definite augmented form
 /// [[-I, L], [L^T, D]] with Eigen::SimplicialLDLT: same solution, 1-ring instead of 2-ring
 /// sparsity, so less fill. Only original vertices with a medial point are attracted (vertices
-/// created by splits are not, as in CGAL). Then it remeshes: edges shorter than `min_edge_length`
+/// created by splits are not), and only while that point is strictly inside the current
+/// contracted surface (`points_inside_closed_mesh`), as in CGAL: a region that has thinned onto
+/// its medial sheet is released and collapses to a curve instead of being held open. Then it remeshes: edges shorter than `min_edge_length`
 /// collapse to their midpoint, edges opposite two angles above `max_triangle_angle` split at the
 /// projection of the opposite vertex, and vertices whose geodesic disk of radius
 /// `min_edge_length` is no longer a disk (Euler characteristic != 1) become fixed. It stops when
 /// the area changes by less than `area_variation` of the original area, or after
 /// `max_iterations`. The contracted mesh becomes a 1-D graph by collapsing its shortest edges
 /// that still bound a triangle (Au et al. 2008); a node sits at the mean of the contracted
-/// vertices merged into it.
+/// vertices merged into it. With `keep_nodes_inside`, a node outside the input (a thin limb's
+/// curve cutting a bend on a coarse mesh) moves toward the mean medial point, then the centroid,
+/// of the original vertices it represents, to the first such position inside the shape.
 ///
 /// Medial points come from the shrinking-ball method (Ma, Bae, Kobbelt 2012) on the vertices
 /// of the input with area-weighted normals, using a kd-tree (nanoflann):
