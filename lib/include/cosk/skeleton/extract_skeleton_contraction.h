@@ -26,7 +26,7 @@ struct ContractionParams {
   bool refine_embedding = true;        ///< re-centre nodes in their mesh region (Au §6)
   bool keep_nodes_inside = true;       ///< pull refined nodes that left the mesh back toward
                                        ///< their contracted position (winding-number test)
-  double spur_ball_factor = 1.2;       ///< drop leaf branches whose leaf is closer to its
+  double spur_ball_factor = 2.5;       ///< drop leaf branches whose leaf is closer to its
                                        ///< junction than this times the junction's distance to
                                        ///< the surface (0: keep all), ratio
   std::string name;                    ///< shape name used in error messages (may be empty)
