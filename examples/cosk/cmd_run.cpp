@@ -51,6 +51,7 @@ struct RunOptions {
   std::string cache;  // folder of the per-shape result cache
   bool fail_fast = false;
   double time_budget = 0.0;
+  double branch_context = 0.0;
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
@@ -273,6 +274,7 @@ int run(const RunOptions& options) {
   params.seed = options.seed;
   params.error_policy = options.fail_fast ? ErrorPolicy::fail_fast : ErrorPolicy::skip_shape;
   params.shape_time_budget = options.time_budget;
+  params.histograms.branch_context = options.branch_context;
   params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
@@ -351,6 +353,10 @@ void register_run(CLI::App& app, Action& selected) {
   sub->add_option("--time-budget", options->time_budget, "seconds per shape (0: unlimited)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-faces", options->max_faces, "largest accepted mesh, in faces");
+  sub->add_option("--branch-context", options->branch_context,
+                  "mix each edge's histograms with its skeleton branch's, 0 (paper) .. 1 (whole "
+                  "branch): for families whose parts are whole branches (bench/ACCURACY.md)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);

@@ -120,7 +120,7 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Regression guard for the whole pipeline on real data: measured 0.704 (one label 0.586).
+// Regression guard for the whole pipeline on real data: measured 0.700 (one label 0.586).
 TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
@@ -129,7 +129,20 @@ TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   EXPECT_GT(s.accuracy, s.baseline + 0.05) << "baseline " << s.baseline;
 }
 
-// Goal of issue 6 (paper Table 1: 80.9 %), not met yet (0.704 on the 20 shapes).
+// Plier's parts are whole skeleton branches (handles, jaws, the joint): describing every edge by
+// its branch (HistogramParams::branch_context = 1, `cosk run --branch-context 1`) clusters them
+// above the paper's figure (measured 0.892). Not the default: it hurts families whose parts are
+// not whole branches (COSEG chairs -12 points, bench/ACCURACY.md).
+TEST(FamilyAccuracy, PlierWithWholeBranchContextReachesPaperAccuracy) {
+  const auto data = plier(20);
+  COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
+  PipelineParams branch;
+  branch.histograms.branch_context = 1.0;
+  EXPECT_GE(run_and_score(data->files, data->truth, 3, branch).accuracy, 0.809);
+}
+
+// Goal of issue 6 with the paper's per-edge histograms (paper Table 1: 80.9 %), not met yet
+// (0.700 on the 20 shapes).
 TEST(FamilyAccuracy, DISABLED_PlierReachesPaperAccuracy) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
