@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 using namespace cosk;
@@ -85,6 +86,33 @@ TEST(PointsInsideClosedMesh, TwoOverlappingSpheresAreOneSolid) {
   MatX3d p(4, 3);
   p << -0.5, 0, 0, 0.5, 0, 0, 1.5, 0, 0, 3, 0, 0;
   EXPECT_EQ(points_inside_closed_mesh(both, p), (std::vector<bool>{true, true, true, false}));
+}
+
+TEST(PointsInsideClosedMesh, HugeAndTinyFacesTogether) {
+  // a 12-triangle box of side 20 around a fine sphere: the box's faces cover the whole grid; the
+  // answers are still the winding number's (inside the box, outside or inside the sphere: the
+  // sphere is a second shell, so its inside has winding number 2)
+  Mesh box;
+  box.V.resize(8, 3);
+  box.V << -10, -10, -10, 10, -10, -10, 10, 10, -10, -10, 10, -10, -10, -10, 10, 10, -10, 10, 10, 10,
+      10, -10, 10, 10;
+  box.F.resize(12, 3);
+  box.F << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6,
+      3, 0, 4, 3, 4, 7;
+  const Mesh sphere = make_icosphere(4, 1.0);
+  Mesh both;
+  both.V.resize(box.V.rows() + sphere.V.rows(), 3);
+  both.V << box.V, sphere.V;
+  both.F.resize(box.F.rows() + sphere.F.rows(), 3);
+  both.F << box.F, (sphere.F.array() + 8).matrix();
+  const MatX3d p = random_points_in_box(both, 3000, 11);
+  EXPECT_EQ(points_inside_closed_mesh(both, p), points_inside_mesh(both, p));
+}
+
+TEST(PointsInsideClosedMesh, RejectsNonFiniteVertices) {
+  Mesh m = make_icosphere(1);
+  m.V(3, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(points_inside_closed_mesh(m, MatX3d::Zero(1, 3)), InvalidInput);
 }
 
 TEST(PointsInsideClosedMesh, RejectsBadFaces) {

@@ -4,6 +4,7 @@
 #include <cosk/core/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -41,7 +42,7 @@ struct Snap {
 struct FaceGrid {
   double min_u = 0, min_v = 0, cell = 1;
   int nu = 1, nv = 1;
-  std::vector<int> start;  // CSR offsets, nu * nv + 1
+  std::vector<std::int64_t> start;  // CSR offsets, nu * nv + 1
   std::vector<int> faces;
 
   int cell_u(double u) const { return std::clamp(static_cast<int>(std::floor((u - min_u) / cell)), 0, nu - 1); }
@@ -54,30 +55,48 @@ FaceGrid build_grid(const Mesh& mesh) {
   const double min_u = mesh.V.col(U).minCoeff(), max_u = mesh.V.col(U).maxCoeff();
   const double min_v = mesh.V.col(V).minCoeff(), max_v = mesh.V.col(V).maxCoeff();
   const double extent = std::max({max_u - min_u, max_v - min_v, 1e-300});
-  // about one face per cell on average: a ray meets O(1) faces per crossing
-  const double cells = std::clamp(static_cast<double>(nf), 1.0, 4e6);
-  g.cell = std::max(std::sqrt((max_u - min_u) * (max_v - min_v) / cells), extent / 2048.0);
   g.min_u = min_u;
   g.min_v = min_v;
-  g.nu = std::max(1, static_cast<int>((max_u - min_u) / g.cell) + 1);
-  g.nv = std::max(1, static_cast<int>((max_v - min_v) / g.cell) + 1);
+  // (u, v) box of every face
+  std::vector<std::array<double, 4>> box(static_cast<size_t>(nf));
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    auto& b = box[static_cast<size_t>(f)];
+    b = {mesh.V(mesh.F(f, 0), U), mesh.V(mesh.F(f, 0), U), mesh.V(mesh.F(f, 0), V), mesh.V(mesh.F(f, 0), V)};
+    for (int c = 1; c < 3; ++c) {
+      b[0] = std::min(b[0], mesh.V(mesh.F(f, c), U));
+      b[1] = std::max(b[1], mesh.V(mesh.F(f, c), U));
+      b[2] = std::min(b[2], mesh.V(mesh.F(f, c), V));
+      b[3] = std::max(b[3], mesh.V(mesh.F(f, c), V));
+    }
+  }
+  auto set_cell = [&](double cell) {
+    g.cell = cell;
+    g.nu = std::max(1, static_cast<int>((max_u - min_u) / g.cell) + 1);
+    g.nv = std::max(1, static_cast<int>((max_v - min_v) / g.cell) + 1);
+  };
+  auto entries = [&] {
+    std::int64_t n = 0;
+    for (const auto& b : box)
+      n += std::int64_t{g.cell_u(b[1]) - g.cell_u(b[0]) + 1} * (g.cell_v(b[3]) - g.cell_v(b[2]) + 1);
+    return n;
+  };
+  // about one face per cell on average, so a ray meets O(1) faces per crossing; coarser while
+  // large faces would fill too many cells (bounded memory on any input)
+  set_cell(std::max(std::sqrt((max_u - min_u) * (max_v - min_v) / std::max<double>(1.0, static_cast<double>(nf))),
+                    extent / 2048.0));
+  const std::int64_t budget = 16 * static_cast<std::int64_t>(nf) + 4096;
+  while (entries() > budget && g.cell < extent) set_cell(2 * g.cell);
   g.start.assign(static_cast<size_t>(g.nu) * static_cast<size_t>(g.nv) + 1, 0);
   auto for_cells = [&](Eigen::Index f, auto&& visit) {
-    double lo_u = mesh.V(mesh.F(f, 0), U), hi_u = lo_u, lo_v = mesh.V(mesh.F(f, 0), V), hi_v = lo_v;
-    for (int c = 1; c < 3; ++c) {
-      lo_u = std::min(lo_u, mesh.V(mesh.F(f, c), U));
-      hi_u = std::max(hi_u, mesh.V(mesh.F(f, c), U));
-      lo_v = std::min(lo_v, mesh.V(mesh.F(f, c), V));
-      hi_v = std::max(hi_v, mesh.V(mesh.F(f, c), V));
-    }
-    for (int i = g.cell_u(lo_u); i <= g.cell_u(hi_u); ++i)
-      for (int j = g.cell_v(lo_v); j <= g.cell_v(hi_v); ++j)
+    const auto& b = box[static_cast<size_t>(f)];
+    for (int i = g.cell_u(b[0]); i <= g.cell_u(b[1]); ++i)
+      for (int j = g.cell_v(b[2]); j <= g.cell_v(b[3]); ++j)
         visit(static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j));
   };
   for (Eigen::Index f = 0; f < nf; ++f) for_cells(f, [&](size_t c) { ++g.start[c + 1]; });
   for (size_t c = 1; c < g.start.size(); ++c) g.start[c] += g.start[c - 1];
   g.faces.resize(static_cast<size_t>(g.start.back()));
-  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+  std::vector<std::int64_t> fill(g.start.begin(), g.start.end() - 1);
   for (Eigen::Index f = 0; f < nf; ++f)
     for_cells(f, [&](size_t c) { g.faces[static_cast<size_t>(fill[c]++)] = static_cast<int>(f); });
   return g;
@@ -92,6 +111,8 @@ std::vector<bool> points_inside_closed_mesh(const Mesh& mesh, const MatX3d& poin
       if (mesh.F(f, c) < 0 || mesh.F(f, c) >= nv)
         throw InvalidInput("points_inside_closed_mesh: face " + std::to_string(f) +
                            " has a vertex index out of range");
+  if (!mesh.V.allFinite())
+    throw InvalidInput("points_inside_closed_mesh: a vertex coordinate is not finite");
   std::vector<char> inside(static_cast<size_t>(points.rows()), 0);
   if (mesh.F.rows() == 0 || points.rows() == 0) return {inside.begin(), inside.end()};
   const FaceGrid grid = build_grid(mesh);
@@ -113,7 +134,7 @@ std::vector<bool> points_inside_closed_mesh(const Mesh& mesh, const MatX3d& poin
     const std::int64_t qu = snap.u(pu), qv = snap.v(pv);
     int winding = 0;
     bool on_surface = false;
-    for (int k = grid.start[c]; k < grid.start[c + 1]; ++k) {
+    for (std::int64_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
       const int f = grid.faces[static_cast<size_t>(k)];
       const auto ia = static_cast<size_t>(mesh.F(f, 0)), ib = static_cast<size_t>(mesh.F(f, 1)),
                  id = static_cast<size_t>(mesh.F(f, 2));
