@@ -1,13 +1,13 @@
 #include <cosk/mesh/points_inside_closed_mesh.h>
 
-#include <cosk/core/errors.h>
 #include <cosk/core/parallel_for.h>
+
+#include "mesh/detail/surface.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <string>
 
 namespace cosk {
 namespace {
@@ -40,7 +40,7 @@ struct Snap {
 
 /// Uniform grid over the (u, v) boxes of the faces; each cell lists the faces whose box meets it.
 struct FaceGrid {
-  double min_u = 0, min_v = 0, cell = 1;
+  double min_u = 0, min_v = 0, max_u = 0, max_v = 0, cell = 1;
   int nu = 1, nv = 1;
   std::vector<std::int64_t> start;  // CSR offsets, nu * nv + 1
   std::vector<int> faces;
@@ -57,6 +57,8 @@ FaceGrid build_grid(const Mesh& mesh) {
   const double extent = std::max({max_u - min_u, max_v - min_v, 1e-300});
   g.min_u = min_u;
   g.min_v = min_v;
+  g.max_u = max_u;
+  g.max_v = max_v;
   // (u, v) box of every face
   std::vector<std::array<double, 4>> box(static_cast<size_t>(nf));
   for (Eigen::Index f = 0; f < nf; ++f) {
@@ -105,18 +107,12 @@ FaceGrid build_grid(const Mesh& mesh) {
 }  // namespace
 
 std::vector<bool> points_inside_closed_mesh(const Mesh& mesh, const MatX3d& points) {
+  mesh_detail::check_indices_and_coordinates(mesh, "points_inside_closed_mesh");
   const Eigen::Index nv = mesh.V.rows();
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int c = 0; c < 3; ++c)
-      if (mesh.F(f, c) < 0 || mesh.F(f, c) >= nv)
-        throw InvalidInput("points_inside_closed_mesh: face " + std::to_string(f) +
-                           " has a vertex index out of range");
-  if (!mesh.V.allFinite())
-    throw InvalidInput("points_inside_closed_mesh: a vertex coordinate is not finite");
   std::vector<char> inside(static_cast<size_t>(points.rows()), 0);
   if (mesh.F.rows() == 0 || points.rows() == 0) return {inside.begin(), inside.end()};
   const FaceGrid grid = build_grid(mesh);
-  const double max_u = mesh.V.col(U).maxCoeff(), max_v = mesh.V.col(V).maxCoeff();
+  const double max_u = grid.max_u, max_v = grid.max_v;
   const double extent = std::max({max_u - grid.min_u, max_v - grid.min_v, 1e-300});
   // a point this close to a face along its ray is on the surface: not (strictly) inside
   const double surface_tolerance = 1e-12 * std::max(extent, mesh.V.col(X).maxCoeff() - mesh.V.col(X).minCoeff());

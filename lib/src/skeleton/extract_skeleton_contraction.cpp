@@ -3,8 +3,9 @@
 #include <cosk/core/errors.h>
 #include <cosk/mesh/laplacian.h>
 #include <cosk/mesh/measures.h>
-#include <cosk/mesh/points_inside_closed_mesh.h>
 #include <cosk/skeleton/collapse_to_graph.h>
+
+#include "skeleton/detail/move_nodes_inside.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -310,37 +311,16 @@ Skeleton extract_skeleton_contraction(const Mesh& mesh, const ContractionParams&
       // the refined toward the contracted position, the centroid of the node's original
       // vertices, and from that centroid toward the contracted position; first one inside wins.
       const Mesh shape{original, work.F};
-      const std::vector<bool> inside = points_inside_closed_mesh(shape, skeleton.nodes);
-      std::vector<Eigen::Index> outside;
-      for (Eigen::Index n = 0; n < nn; ++n)
-        if (!inside[static_cast<size_t>(n)]) outside.push_back(n);
-      MatX3d centroid = MatX3d::Zero(nn, 3);
-      Eigen::VectorXd count = Eigen::VectorXd::Zero(nn);
-      for (Eigen::Index v = 0; v < nv; ++v) {
-        centroid.row(skeleton.vertex_to_node(v)) += original.row(v);
-        count(skeleton.vertex_to_node(v)) += 1;
-      }
-      constexpr int steps = 4, per_node = 2 * steps + 1;
-      MatX3d candidates(static_cast<Eigen::Index>(outside.size()) * per_node, 3);
-      for (size_t k = 0; k < outside.size(); ++k) {
-        const Eigen::Index n = outside[k], row = static_cast<Eigen::Index>(k) * per_node;
-        const Eigen::RowVector3d refined = skeleton.nodes.row(n), contracted = contracted_nodes.row(n);
-        const Eigen::RowVector3d middle = centroid.row(n) / std::max(1.0, count(n));
-        for (int t = 1; t <= steps; ++t) {
-          const double u = static_cast<double>(t) / steps;
-          candidates.row(row + t - 1) = refined + u * (contracted - refined);
-          candidates.row(row + steps + t) = middle + u * (contracted - middle);
-        }
-        candidates.row(row + steps) = middle;
-      }
-      const std::vector<bool> ok = points_inside_closed_mesh(shape, candidates);
-      for (size_t k = 0; k < outside.size(); ++k)
-        for (int t = 0; t < per_node; ++t)
-          if (ok[k * per_node + static_cast<size_t>(t)]) {
-            skeleton.nodes.row(outside[k]) =
-                candidates.row(static_cast<Eigen::Index>(k * per_node) + t);
-            break;
-          }
+      Eigen::VectorXd count;
+      const MatX3d middle = skeleton_detail::mean_per_node(skeleton.vertex_to_node, original, nn, {}, count);
+      constexpr int steps = 4;
+      skeleton_detail::move_outside_nodes_inside(
+          skeleton.nodes, shape, [&](Eigen::Index n, const Vec3& refined, std::vector<Vec3>& out) {
+            const Vec3 contracted = contracted_nodes.row(n).transpose(), centre = middle.row(n).transpose();
+            skeleton_detail::append_toward(out, refined, contracted, steps);
+            out.push_back(centre);
+            skeleton_detail::append_toward(out, centre, contracted, steps);
+          });
     }
   }
   if (params.spur_ball_factor > 0)

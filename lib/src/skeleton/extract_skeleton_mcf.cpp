@@ -6,6 +6,8 @@
 
 #include <cosk/skeleton/collapse_to_graph.h>
 
+#include "skeleton/detail/move_nodes_inside.h"
+
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <nanoflann.hpp>
 #include <cosk/core/parallel_for.h>
@@ -455,50 +457,19 @@ int detect_degeneracies(Flow& s, double radius) {
 /// Moves the nodes of `sk` that lie outside `shape` inside, where it can: toward the mean medial
 /// point of the node's original vertices, then toward their centroid (the first candidate inside
 /// wins, nearest to the node first). On coarse meshes a thin limb's contracted curve can leave
-/// the shape at a bend (FourLeg 386: 22 % of the nodes outside, CGAL's 24 %).
+/// the shape at a bend (FourLeg 386: 22 % of the nodes outside, CGAL's 24 %). `has_pole` flags
+/// the vertices whose medial point in `poles` is valid.
 void move_nodes_inside(Skeleton& sk, const Mesh& shape, const MatX3d& poles, const std::vector<char>& has_pole) {
-  const Eigen::Index nn = sk.nodes.rows(), nv = shape.V.rows();
-  const std::vector<bool> inside = points_inside_closed_mesh(shape, sk.nodes);
-  std::vector<Eigen::Index> outside;
-  for (Eigen::Index n = 0; n < nn; ++n)
-    if (!inside[static_cast<size_t>(n)]) outside.push_back(n);
-  if (outside.empty()) return;
-  MatX3d pole_mean = MatX3d::Zero(nn, 3), centroid = MatX3d::Zero(nn, 3);
-  Eigen::VectorXd pole_count = Eigen::VectorXd::Zero(nn), count = Eigen::VectorXd::Zero(nn);
-  for (Eigen::Index v = 0; v < nv; ++v) {  // vertex order: deterministic sums
-    const int n = sk.vertex_to_node(v);
-    centroid.row(n) += shape.V.row(v);
-    count(n) += 1;
-    if (!has_pole.empty() && has_pole[static_cast<size_t>(v)]) {
-      pole_mean.row(n) += poles.row(v);
-      pole_count(n) += 1;
-    }
-  }
-  constexpr int steps = 4, per_node = 2 * steps;
-  MatX3d candidates(static_cast<Eigen::Index>(outside.size()) * per_node, 3);
-  std::vector<char> usable(static_cast<size_t>(candidates.rows()), 0);
-  for (size_t k = 0; k < outside.size(); ++k) {
-    const Eigen::Index n = outside[k], row = static_cast<Eigen::Index>(k) * per_node;
-    const Eigen::RowVector3d node = sk.nodes.row(n);
-    const std::array<std::pair<Eigen::RowVector3d, bool>, 2> targets = {
-        std::pair{Eigen::RowVector3d(pole_mean.row(n) / std::max(1.0, pole_count(n))), pole_count(n) > 0},
-        std::pair{Eigen::RowVector3d(centroid.row(n) / std::max(1.0, count(n))), count(n) > 0}};
-    for (int t = 0; t < 2; ++t)
-      for (int i = 1; i <= steps; ++i) {
-        const Eigen::Index c = row + t * steps + i - 1;
-        candidates.row(c) = node + (static_cast<double>(i) / steps) * (targets[static_cast<size_t>(t)].first - node);
-        usable[static_cast<size_t>(c)] = targets[static_cast<size_t>(t)].second ? 1 : 0;
-      }
-  }
-  const std::vector<bool> ok = points_inside_closed_mesh(shape, candidates);
-  for (size_t k = 0; k < outside.size(); ++k)
-    for (int t = 0; t < per_node; ++t) {
-      const size_t c = k * per_node + static_cast<size_t>(t);
-      if (usable[c] && ok[c]) {
-        sk.nodes.row(outside[k]) = candidates.row(static_cast<Eigen::Index>(c));
-        break;
-      }
-    }
+  const Eigen::Index nn = sk.nodes.rows();
+  Eigen::VectorXd pole_count, count;
+  const MatX3d pole_mean = skeleton_detail::mean_per_node(sk.vertex_to_node, poles, nn, has_pole, pole_count);
+  const MatX3d centroid = skeleton_detail::mean_per_node(sk.vertex_to_node, shape.V, nn, {}, count);
+  constexpr int steps = 4;
+  skeleton_detail::move_outside_nodes_inside(
+      sk.nodes, shape, [&](Eigen::Index n, const Vec3& node, std::vector<Vec3>& out) {
+        if (pole_count(n) > 0) skeleton_detail::append_toward(out, node, pole_mean.row(n).transpose(), steps);
+        if (count(n) > 0) skeleton_detail::append_toward(out, node, centroid.row(n).transpose(), steps);
+      });
 }
 
 void check_input(const Mesh& mesh, const McfParams& p) {
