@@ -59,10 +59,30 @@ fs::path psb_root() {
   return "/tmp/psb";
 }
 
+/// The Princeton meshes to compare: COSK_SKELETON_BENCH_MESHES ("Category/id,Category/id,..."),
+/// else a fixed selection of the six categories the skeleton goals name.
+std::vector<std::pair<std::string, std::vector<int>>> wanted_meshes() {
+  if (const char* list = std::getenv("COSK_SKELETON_BENCH_MESHES"); list && *list) {
+    std::vector<std::pair<std::string, std::vector<int>>> wanted;
+    std::string item;
+    for (const char* c = list;; ++c) {
+      if (*c == ',' || *c == '\0') {
+        if (const auto slash = item.find('/'); slash != std::string::npos)
+          wanted.push_back({item.substr(0, slash), {std::atoi(item.c_str() + slash + 1)}});
+        item.clear();
+        if (*c == '\0') break;
+      } else {
+        item += *c;
+      }
+    }
+    return wanted;
+  }
+  return {{"FourLeg", {381, 382, 383, 384, 385, 386}}, {"Human", {1, 2, 3}}, {"Octopus", {121}},
+          {"Ant", {81}}, {"Hand", {181}}, {"Teddy", {161}}};
+}
+
 std::vector<Shape> princeton_shapes() {
-  const std::vector<std::pair<std::string, std::vector<int>>> wanted = {
-      {"FourLeg", {381, 382, 383, 384, 385, 386}}, {"Human", {1, 2, 3}}, {"Octopus", {121}},
-      {"Ant", {81}}, {"Hand", {181}}, {"Teddy", {161}}};
+  const auto wanted = wanted_meshes();
   std::vector<Shape> shapes;
   for (const auto& [cat, ids] : wanted)
     for (int id : ids) {
@@ -206,8 +226,8 @@ Skeleton our_skeleton(const Shape& s, Method method) {
 /// One row per mesh: our skeleton by `method` (one thread) beside CGAL's MCF skeleton.
 void print_table(Method method) {
   std::printf("\n%s skeleton vs CGAL's MCF skeleton\n", method == Method::mcf ? "MCF" : "Mesh-contraction");
-  std::printf("%-14s %7s | %8s %8s %6s | %5s %5s %4s %5s %7s | %5s %5s %7s | %7s\n", "mesh", "faces",
-              "cosk cpu", "cgal cpu", "ratio", "leaf", "cgalL", "cyc", "genus", "edges*", "in%", "cgal%",
+  std::printf("%-14s %7s | %8s %8s %6s | %5s %5s %4s %5s %5s %7s | %5s %5s %7s | %7s\n", "mesh", "faces",
+              "cosk cpu", "cgal cpu", "ratio", "leaf", "cgalL", "cyc", "cgalC", "genus", "edges*", "in%", "cgal%",
               "conn", "dist%");
   double worst_ratio = 0, sum_ratio_log = 0, sum_in = 0, worst_in = 1, sum_leaf_diff = 0, sum_dist = 0;
   int n = 0, n_cgal = 0, ok_topology = 0;
@@ -230,12 +250,13 @@ void print_table(Method method) {
     ++n;
     Seconds t_cgal;
     double in_cgal = 0, dist = 0;
-    int leaves_cgal = -1;
+    int leaves_cgal = -1, cycles_cgal = -1;
 #ifdef COSK_HAVE_CGAL
     const SurfaceMesh sm = to_cgal(s.mesh);
     Graph cg;
     t_cgal = seconds([&] { cg = cgal_skeleton(sm); });
     leaves_cgal = topology_of(cg).leaves;
+    cycles_cgal = topology_of(cg).cycles;
     in_cgal = fraction_inside(s.mesh, cg.nodes);
     dist = symmetric_distance(g, cg) / diag;
     sum_ratio_log += std::log(t_ours.cpu / t_cgal.cpu);
@@ -244,9 +265,10 @@ void print_table(Method method) {
     sum_dist += dist;
     ++n_cgal;
 #endif
-    std::printf("%-14s %7ld | %8.3f %8.3f %6.2f | %5d %5d %4d %5d %7ld | %5.1f %5.1f %7s | %7.2f\n",
+    std::printf("%-14s %7ld | %8.3f %8.3f %6.2f | %5d %5d %4d %5d %5d %7ld | %5.1f %5.1f %7s | %7.2f\n",
                 s.name.c_str(), static_cast<long>(s.mesh.F.rows()), t_ours.cpu, t_cgal.cpu,
-                t_cgal.cpu > 0 ? t_ours.cpu / t_cgal.cpu : 0.0, t.leaves, leaves_cgal, t.cycles, gen,
+                t_cgal.cpu > 0 ? t_ours.cpu / t_cgal.cpu : 0.0, t.leaves, leaves_cgal, t.cycles,
+                cycles_cgal, gen,
                 static_cast<long>(res.edges.rows()), 100 * in, 100 * in_cgal,
                 t.connected() ? "yes" : "NO", 100 * dist);
     std::fflush(stdout);

@@ -1,14 +1,17 @@
-// Quality of the mesh-contraction skeleton on given OFF meshes (not a timing benchmark):
+// Quality of a skeleton method on given meshes (not a timing benchmark):
 //
-//   mesh --> extract_skeleton_contraction --> resample_skeleton (~100 edges) --> feature_transform
+//   mesh --> extract_skeleton_contraction (or _mcf) --> resample_skeleton (~100 edges)
+//        --> feature_transform
 //        --> connected? cycles == genus? edge count, fraction of nodes inside (winding number)
 //
-// usage: skeleton_quality MESH.off...   (one line per mesh, then the mean and worst inside fraction)
+// usage: skeleton_quality [--method contraction|mcf] MESH.off...
+//        (one line per mesh, then the mean and worst inside fraction)
 #include <cosk/io/read_mesh.h>
 
 #include <cosk/mesh/points_inside_mesh.h>
 #include <cosk/mesh/topology.h>
 #include <cosk/skeleton/extract_skeleton_contraction.h>
+#include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/feature_transform.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
@@ -18,19 +21,31 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <string_view>
 
 using namespace cosk;
 
 int main(int argc, char** argv) {
   double sum = 0, worst = 1;
   int done = 0, topology_ok = 0, failed = 0;
-  for (int a = 1; a < argc; ++a) {
+  bool mcf = false;
+  int first = 1;
+  if (argc > 2 && std::string_view(argv[1]) == "--method") {
+    mcf = std::string_view(argv[2]) == "mcf";
+    if (!mcf && std::string_view(argv[2]) != "contraction") {
+      std::fprintf(stderr, "skeleton_quality: --method is contraction or mcf\n");
+      return 2;
+    }
+    first = 3;
+  }
+  for (int a = first; a < argc; ++a) {
     const std::filesystem::path path = argv[a];
     try {
       const Mesh mesh = cosk::read_mesh(path);
       const int genus = (2 - euler_characteristic(mesh)) / 2;
       const auto start = std::chrono::steady_clock::now();
-      const Skeleton raw = extract_skeleton_contraction(mesh, {.name = path.string()});
+      const Skeleton raw = mcf ? extract_skeleton_mcf(mesh, {.name = path.string()})
+                               : extract_skeleton_contraction(mesh, {.name = path.string()});
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const Skeleton s = feature_transform(mesh, resample_skeleton(raw, {.target_edges = 100}));
