@@ -60,6 +60,21 @@ TEST(CollapseToGraph, ContractedTorusKeepsOneCycle) {
   expect_total_correspondence(torus, s);
 }
 
+// The surgery must not depend on the contraction having thinned the handle: on the raw surface
+// of a torus, thin or fat, the short loops around the tube and the pinches are contracted but
+// one loop around the hole survives (the collapse budget allows one non-bounding loop per handle).
+TEST(CollapseToGraph, UncontractedTorusKeepsOneCycle) {
+  for (const double minor : {0.3, 0.6, 0.8}) {
+    const Mesh torus = make_torus(1.0, minor, 0.08);
+    ASSERT_EQ(euler_characteristic(torus), 0);
+    const Skeleton s = collapse_to_graph(torus);
+    const SkeletonTopology t = skeleton_topology(s);
+    EXPECT_TRUE(t.connected()) << minor;
+    EXPECT_EQ(t.cycles, 1) << "minor radius " << minor;
+    expect_total_correspondence(torus, s);
+  }
+}
+
 TEST(CollapseToGraph, UncontractedSphereStillGivesAConnectedTree) {
   const Mesh sphere = make_icosphere(3);
   const Skeleton s = collapse_to_graph(sphere);

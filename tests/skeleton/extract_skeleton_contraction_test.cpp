@@ -184,3 +184,22 @@ TEST(ExtractSkeletonContraction, PrincetonMeshesGiveConnectedSkeletonsInside) {
   }
   EXPECT_GE(sum / count, 0.93);
 }
+
+// Every mesh of the six skeleton categories (FourLeg, Human, Octopus, Ant, Hand, Teddy) that has
+// handles: a hand on a hip, touching arms or tentacles. Each handle must stay one skeleton cycle
+// (CGAL's MCF loses the ones of Human 5 and Teddy 163).
+TEST(ExtractSkeletonContraction, PrincetonMeshesWithHandlesKeepEveryHandle) {
+  const std::vector<std::pair<std::string, int>> shapes = {
+      {"Human", 5}, {"Human", 16}, {"Octopus", 121}, {"Octopus", 133}, {"Ant", 93}, {"Hand", 187}, {"Teddy", 163}};
+  for (const auto& [category, id] : shapes) {
+    const auto paths = test::psb_meshes(category, {id});
+    COSK_SKIP_WITHOUT(paths, "Princeton " + category);
+    const Mesh mesh = cosk::read_mesh(paths->front());
+    const std::string name = category + "/" + std::to_string(id);
+    const int genus = (2 - euler_characteristic(mesh)) / 2;
+    ASSERT_GE(genus, 1) << name;
+    const SkeletonTopology t = skeleton_topology(extract_skeleton_contraction(mesh, {.name = name}));
+    EXPECT_TRUE(t.connected()) << name;
+    EXPECT_EQ(t.cycles, genus) << name;
+  }
+}

@@ -9,6 +9,7 @@
 #include <cosk/mesh/validate_mesh.h>
 #include <cosk/skeleton/feature_transform.h>
 #include <cosk/skeleton/resample_skeleton.h>
+#include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/synth/shapes.h>
 
 #include "support/test_data.h"
@@ -206,6 +207,25 @@ TEST(Skeletonizer, ContractionGivesPathOnCapsule) {
   expect_valid(mesh, s);
   EXPECT_EQ(stats(s).leaves, 2);
   EXPECT_EQ(stats(s).cycles(), 0);
+}
+
+// Every mesh of the six skeleton categories (FourLeg, Human, Octopus, Ant, Hand, Teddy) that has
+// handles: a hand on a hip, touching arms or tentacles. Each handle must stay one skeleton cycle
+// (CGAL's MCF loses the ones of Human 5 and Teddy 163).
+TEST(ExtractSkeletonMcf, PrincetonMeshesWithHandlesKeepEveryHandle) {
+  const std::vector<std::pair<std::string, int>> shapes = {
+      {"Human", 5}, {"Human", 16}, {"Octopus", 121}, {"Octopus", 133}, {"Ant", 93}, {"Hand", 187}, {"Teddy", 163}};
+  for (const auto& [category, id] : shapes) {
+    const auto paths = test::psb_meshes(category, {id});
+    COSK_SKIP_WITHOUT(paths, "Princeton " + category);
+    const Mesh mesh = cosk::read_mesh(paths->front());
+    const std::string name = category + "/" + std::to_string(id);
+    const int genus = (2 - euler_characteristic(mesh)) / 2;
+    ASSERT_GE(genus, 1) << name;
+    const SkeletonTopology t = skeleton_topology(extract_skeleton_mcf(mesh, {.name = name}));
+    EXPECT_TRUE(t.connected()) << name;
+    EXPECT_EQ(t.cycles, genus) << name;
+  }
 }
 
 }  // namespace

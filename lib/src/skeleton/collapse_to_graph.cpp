@@ -44,6 +44,29 @@ int find_root(std::vector<int>& parent, int v) {
   return root;
 }
 
+/// Whether rows x = rhs has a solution over Z2 (rows: bitsets over `vars` unknowns).
+bool solvable_mod2(std::vector<std::vector<std::uint64_t>>& rows, std::vector<char>& rhs, int vars) {
+  size_t rank = 0;
+  for (int col = 0; col < vars && rank < rows.size(); ++col) {
+    const size_t word = static_cast<size_t>(col) / 64;
+    const std::uint64_t bit = std::uint64_t{1} << (col % 64);
+    size_t pivot = rank;
+    while (pivot < rows.size() && !(rows[pivot][word] & bit)) ++pivot;
+    if (pivot == rows.size()) continue;
+    std::swap(rows[pivot], rows[rank]);
+    std::swap(rhs[pivot], rhs[rank]);
+    for (size_t r = 0; r < rows.size(); ++r)
+      if (r != rank && (rows[r][word] & bit)) {
+        for (size_t w = 0; w < rows[r].size(); ++w) rows[r][w] ^= rows[rank][w];
+        rhs[r] ^= rhs[rank];
+      }
+    ++rank;
+  }
+  for (size_t r = rank; r < rows.size(); ++r)
+    if (rhs[r]) return false;
+  return true;
+}
+
 void check_input(const Mesh& mesh, const std::string& name) {
   const Eigen::Index nv = mesh.V.rows(), nf = mesh.F.rows();
   if (nv == 0 || nf == 0)
@@ -118,6 +141,11 @@ class Collapser {
       const auto& t = faces_[f];
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) kill_face(static_cast<int>(f));
     }
+    handle_budget_ = closed_surface_genus();
+    face_seen_.assign(faces_.size(), 0);
+    face_local_stamp_.assign(faces_.size(), 0);
+    face_group_.assign(faces_.size(), 0);
+    face_local_.assign(faces_.size(), 0);
     // Each vertex's quadric: the lines of its incident edges.
     for (int i = 0; i < nv_; ++i)
       for (int j : adj_[i])
@@ -129,10 +157,16 @@ class Collapser {
   }
 
   void run() {
-    // First pass: never close a cycle of finished (face-less) skeleton edges; such a loop went
-    // around a handle. A second pass without that guard clears any faces the first one left.
-    for (const bool protect : {params_.protect_cycles, false}) {
-      if (!protect && !faces_left()) break;
+    // First pass: never close a cycle of finished (face-less) skeleton edges, and never lose more
+    // 1-cycles than the surface has handles (see handle_loops_killed). A second pass keeps only
+    // the handle budget, a third has no guard; each only clears the faces the one before left.
+    enum class Guard { all, handles, none };
+    const Guard first = params_.protect_cycles ? Guard::all : Guard::none;
+    for (const Guard guard : {first, Guard::handles, Guard::none}) {
+      if (guard != first && !faces_left()) break;
+      if (guard == Guard::handles && first == Guard::none) continue;
+      const bool protect = guard == Guard::all;
+      const bool budget = guard != Guard::none && handle_budget_ >= 0;
       heap_.clear();
       for (int i = 0; i < nv_; ++i)
         if (alive_[i])
@@ -145,9 +179,14 @@ class Collapser {
         if (out_stamp_[c.from] != c.stamp_from || in_stamp_[c.to] != c.stamp_to) continue;
         if (!adjacent(c.from, c.to) || !has_face(c.from, c.to)) continue;
         if (protect && closes_skeleton_cycle(c.from, c.to)) continue;
+        if (budget) {
+          const int handles = handle_loops_killed(c.from, c.to);
+          if (handles > handle_budget_) continue;
+          handle_budget_ -= handles;
+        }
         collapse(c.from, c.to);
       }
-      if (!protect) break;
+      if (guard == Guard::none) break;
     }
   }
 
@@ -225,6 +264,287 @@ class Collapser {
       }
     }
     return false;
+  }
+
+  /// The genus of the input when it is a closed surface (every edge in exactly two faces), else -1.
+  int closed_surface_genus() const {
+    long vertices = 0, edges = 0, faces = 0;
+    for (int v = 0; v < nv_; ++v) {
+      vertices += vfaces_[v].empty() ? 0 : 1;
+      for (int w : adj_[v]) {
+        if (w < v) continue;
+        int shared = 0;
+        for (int f : vfaces_[v]) shared += contains(faces_[f], w) ? 1 : 0;
+        if (shared != 2) return -1;
+        ++edges;
+      }
+    }
+    for (char alive : face_alive_) faces += alive;
+    const long chi = vertices - edges + faces;
+    return chi <= 2 && chi % 2 == 0 ? static_cast<int>((2 - chi) / 2) : -1;
+  }
+
+  static bool contains(const std::array<int, 3>& t, int v) {
+    return t[0] == v || t[1] == v || t[2] == v;
+  }
+
+  /// By how much collapsing i -> j lowers the rank of the complex's first homology (mod 2): the
+  /// collapse contracts each loop i-j-k through a common neighbour k without a face ijk, and the
+  /// rank drops by the dimension of their span modulo boundaries. On a closed surface of genus g
+  /// the rank is 2g; the g cycles around the tubes must go, the g along the handles are the
+  /// skeleton's cycles, so at most g may be lost in all (`handle_budget_`). A loop that bounds
+  /// (pinches off a part of the surface) loses nothing.
+  int handle_loops_killed(int i, int j) {
+    std::vector<int>& ks = loop_tips_;
+    ks.clear();
+    const auto& a = adj_[i];
+    const auto& b = adj_[j];
+    size_t p = 0, q = 0;
+    while (p < a.size() && q < b.size()) {
+      if (a[p] < b[q]) ++p;
+      else if (b[q] < a[p]) ++q;
+      else {
+        const int k = a[p];
+        bool face_ijk = false;
+        for (int f : vfaces_[i]) face_ijk = face_ijk || (contains(faces_[f], j) && contains(faces_[f], k));
+        if (!face_ijk) ks.push_back(k);
+        ++p, ++q;
+      }
+    }
+    const int loops = static_cast<int>(ks.size());
+    if (loops == 0) return 0;
+    if (loops > 4) {  // rare: bound the 2^loops tests by counting each loop alone (never fewer)
+      int count = 0;
+      for (int k : ks) count += chain_bounds({edge(i, j), edge(j, k), edge(i, k)}) ? 0 : 1;
+      return count;
+    }
+    // The sums of loops that bound form a subspace: 2^bounding - 1 non-empty masks.
+    int bounding_masks = 0;
+    for (unsigned mask = 1; mask < (1u << loops); ++mask) {
+      Chain chain;
+      for (int l = 0; l < loops; ++l)
+        if (mask >> l & 1u)
+          for (const Edge& e : {edge(i, j), edge(j, ks[l]), edge(i, ks[l])}) toggle_edge(chain, e);
+      bounding_masks += chain_bounds(chain) ? 1 : 0;
+    }
+    int bounding = 0;
+    while ((1 << (bounding + 1)) <= bounding_masks + 1) ++bounding;
+    return loops - bounding;
+  }
+
+  using Edge = std::pair<int, int>;  // smaller vertex first
+  using Chain = std::vector<Edge>;    // a 1-chain mod 2: its edges with coefficient 1
+
+  static Edge edge(int u, int v) { return {std::min(u, v), std::max(u, v)}; }
+
+  static void toggle_edge(Chain& chain, const Edge& e) {
+    const auto it = std::find(chain.begin(), chain.end(), e);
+    if (it == chain.end()) chain.push_back(e);
+    else chain.erase(it);
+  }
+
+  static bool in_chain(const Chain& chain, int u, int v) {
+    return std::find(chain.begin(), chain.end(), edge(u, v)) != chain.end();
+  }
+
+  /// Bit x set when face t contains chain edge x.
+  static std::uint32_t chain_edges_of(const std::array<int, 3>& t, const Chain& chain) {
+    std::uint32_t bits = 0;
+    for (size_t x = 0; x < chain.size(); ++x)
+      if (contains(t, chain[x].first) && contains(t, chain[x].second)) bits |= std::uint32_t{1} << x;
+    return bits;
+  }
+
+  /// True when the cycle `chain` (a few edges) bounds a set of live faces (mod 2), i.e.
+  /// contracting it changes no 1-cycle. The faces on chain edges seed one breadth-first search
+  /// each across every other edge; searches that meet form one group, so every other edge has all
+  /// its faces inside one group. The groups whose search has ended are tested first (a pinched-off
+  /// part is small and usually the answer); only if they do not bound is the last one searched to
+  /// the end.
+  bool chain_bounds(const Chain& chain) {
+    if (chain.empty()) return true;
+    for (const Edge& e : chain)
+      if (!has_face(e.first, e.second)) return false;  // no face holds it: it bounds nothing
+    std::vector<int>& side = side_faces_;
+    side.clear();
+    for (const Edge& e : chain)
+      for (int f : vfaces_[e.first])
+        if (contains(faces_[f], e.second) && std::find(side.begin(), side.end(), f) == side.end())
+          side.push_back(f);
+    const int groups = static_cast<int>(side.size());
+    std::vector<int>& group_parent = group_parent_;
+    std::vector<int>& pending = group_pending_;  // faces queued per group (at its root)
+    group_parent.resize(static_cast<size_t>(groups));
+    std::iota(group_parent.begin(), group_parent.end(), 0);
+    pending.assign(static_cast<size_t>(groups), 1);
+    ++seen_stamp_;
+    std::vector<std::pair<int, int>>& queue = bfs_queue_;  // (face, group it was reached from)
+    queue.clear();
+    for (int g = 0; g < groups; ++g) {
+      face_seen_[side[g]] = seen_stamp_;
+      face_group_[side[g]] = g;
+      queue.push_back({side[g], g});
+    }
+    int growing = groups;  // groups with faces still queued
+    size_t head = 0;
+    auto search = [&](bool to_the_end) {
+      for (; head < queue.size() && (to_the_end || growing > 1); ++head) {
+        const int f = queue[head].first;
+        const int root = find_root(group_parent, queue[head].second);
+        const auto t = faces_[f];
+        for (int c = 0; c < 3; ++c) {
+          const int u = t[c], v = t[(c + 1) % 3];
+          if (in_chain(chain, u, v)) continue;  // never cross a chain edge
+          for (int g : vfaces_[u]) {
+            if (!contains(faces_[g], v)) continue;
+            if (face_seen_[g] != seen_stamp_) {
+              face_seen_[g] = seen_stamp_;
+              face_group_[g] = root;
+              queue.push_back({g, root});
+              ++pending[root];
+              continue;
+            }
+            const int other = find_root(group_parent, face_group_[g]);
+            if (other == root) continue;
+            const int before = (pending[root] > 0) + (pending[other] > 0);  // two searches met
+            group_parent[other] = root;
+            pending[root] += pending[other];
+            pending[other] = 0;
+            growing -= before - (pending[root] > 0);
+          }
+        }
+        if (--pending[root] == 0) --growing;
+      }
+    };
+    search(false);
+    std::vector<int>& faces = group_faces_;
+    faces.clear();
+    for (const auto& [f, label] : queue)
+      if (pending[find_root(group_parent, label)] == 0) faces.push_back(f);
+    if (faces_bound_chain(faces, chain)) return true;
+    if (growing == 0) return false;
+    search(true);
+    faces.clear();
+    for (const auto& entry : queue) faces.push_back(entry.first);
+    return faces_bound_chain(faces, chain);
+  }
+
+  /// Whether some subset S of `faces` (closed: every face on a non-chain edge of theirs is among
+  /// them) has boundary exactly `chain`: S meets every other edge an even number of times and
+  /// each chain edge an odd number. Faces on an edge that no other face of the set shares cannot
+  /// be in S and are peeled; the rest splits into patches joined across edges with exactly two
+  /// faces (a patch is all in S or all out); the edges with three or more faces and the loop
+  /// edges then give a small linear system over Z2 in one unknown per patch.
+  bool faces_bound_chain(const std::vector<int>& faces, const Chain& chain) {
+    const int n = static_cast<int>(faces.size());
+    if (n == 0) return false;
+    ++local_stamp_;
+    for (int a = 0; a < n; ++a) {
+      face_local_stamp_[faces[a]] = local_stamp_;
+      face_local_[faces[a]] = a;
+    }
+    // Non-loop edges as (key, local face), grouped by key.
+    std::vector<std::pair<std::uint64_t, int>>& entries = edge_entries_;
+    entries.clear();
+    std::vector<std::uint32_t>& chain_bits = local_chain_bits_;
+    chain_bits.assign(static_cast<size_t>(n), 0);
+    for (int a = 0; a < n; ++a) {
+      const auto& t = faces_[faces[a]];
+      chain_bits[a] = chain_edges_of(t, chain);
+      for (int c = 0; c < 3; ++c) {
+        const int u = std::min(t[c], t[(c + 1) % 3]), v = std::max(t[c], t[(c + 1) % 3]);
+        if (in_chain(chain, u, v)) continue;
+        entries.push_back({static_cast<std::uint64_t>(u) << 32 | static_cast<std::uint32_t>(v), a});
+      }
+    }
+    std::sort(entries.begin(), entries.end());
+    // edge_start[e] .. edge_start[e + 1]: the entries of edge e; face_edges: each face's edges.
+    std::vector<int>& edge_start = edge_start_;
+    edge_start.clear();
+    std::vector<std::array<int, 3>>& face_edges = local_face_edges_;
+    face_edges.assign(static_cast<size_t>(n), {-1, -1, -1});
+    for (size_t x = 0; x < entries.size(); ++x) {
+      if (x == 0 || entries[x].first != entries[x - 1].first) edge_start.push_back(static_cast<int>(x));
+      auto& fe = face_edges[entries[x].second];
+      for (int& slot : fe)
+        if (slot < 0) {
+          slot = static_cast<int>(edge_start.size()) - 1;
+          break;
+        }
+    }
+    const int edges = static_cast<int>(edge_start.size());
+    edge_start.push_back(static_cast<int>(entries.size()));
+    // Peel faces that sit alone on an edge.
+    std::vector<int>& count = edge_count_;
+    count.resize(static_cast<size_t>(edges));
+    std::vector<char>& removed = local_removed_;
+    removed.assign(static_cast<size_t>(n), 0);
+    std::vector<int>& lonely = lonely_edges_;
+    lonely.clear();
+    for (int e = 0; e < edges; ++e) {
+      count[e] = edge_start[e + 1] - edge_start[e];
+      if (count[e] == 1) lonely.push_back(e);
+    }
+    while (!lonely.empty()) {
+      const int e = lonely.back();
+      lonely.pop_back();
+      if (count[e] != 1) continue;
+      for (int x = edge_start[e]; x < edge_start[e + 1]; ++x) {
+        const int a = entries[x].second;
+        if (removed[a]) continue;
+        removed[a] = 1;
+        for (int other : face_edges[a])
+          if (other >= 0 && --count[other] == 1) lonely.push_back(other);
+      }
+    }
+    // Patches across two-face edges.
+    std::vector<int>& patch = local_patch_;
+    patch.resize(static_cast<size_t>(n));
+    std::iota(patch.begin(), patch.end(), 0);
+    for (int e = 0; e < edges; ++e) {
+      if (count[e] != 2) continue;
+      int first = -1;
+      for (int x = edge_start[e]; x < edge_start[e + 1]; ++x) {
+        const int a = entries[x].second;
+        if (removed[a]) continue;
+        if (first < 0) first = a;
+        else patch[find_root(patch, a)] = find_root(patch, first);
+      }
+    }
+    std::vector<int>& var = local_var_;
+    var.assign(static_cast<size_t>(n), -1);
+    int vars = 0;
+    for (int a = 0; a < n; ++a)
+      if (!removed[a] && find_root(patch, a) == a) var[a] = vars++;
+    if (vars == 0) return false;
+    const size_t words = (static_cast<size_t>(vars) + 63) / 64;
+    std::vector<std::vector<std::uint64_t>> rows;
+    std::vector<char> rhs;
+    std::vector<std::uint64_t> row(words);
+    auto toggle = [&](int a) {
+      const int v = var[find_root(patch, a)];
+      row[static_cast<size_t>(v) / 64] ^= std::uint64_t{1} << (v % 64);
+    };
+    auto add_row = [&](char value) {
+      if (value || std::any_of(row.begin(), row.end(), [](std::uint64_t w) { return w != 0; })) {
+        rows.push_back(row);
+        rhs.push_back(value);
+      }
+    };
+    for (int e = 0; e < edges; ++e) {
+      if (count[e] < 3) continue;
+      std::fill(row.begin(), row.end(), 0);
+      for (int x = edge_start[e]; x < edge_start[e + 1]; ++x)
+        if (!removed[entries[x].second]) toggle(entries[x].second);
+      add_row(0);
+    }
+    for (size_t e = 0; e < chain.size(); ++e) {
+      std::fill(row.begin(), row.end(), 0);
+      for (int a = 0; a < n; ++a)
+        if (!removed[a] && (chain_bits[a] >> e & 1u)) toggle(a);
+      add_row(1);
+    }
+    return solvable_mod2(rows, rhs, vars);
   }
 
   bool adjacent(int i, int j) const {
@@ -342,6 +662,19 @@ class Collapser {
   std::vector<std::uint32_t> in_stamp_;
   std::vector<char> mark_;
   std::vector<Candidate> heap_;
+  int handle_budget_ = -1;                  // non-separating loops that may still be contracted
+  // Scratch space of loop_bounds / faces_bound_loop, kept to avoid reallocation.
+  std::vector<std::uint32_t> face_seen_, face_local_stamp_;
+  std::uint32_t seen_stamp_ = 0, local_stamp_ = 0;
+  std::vector<int> face_group_, face_local_;
+  std::vector<std::pair<int, int>> bfs_queue_;
+  std::vector<int> side_faces_, group_parent_, group_pending_, group_faces_;
+  std::vector<std::pair<std::uint64_t, int>> edge_entries_;
+  std::vector<std::uint32_t> local_chain_bits_;
+  std::vector<int> loop_tips_;
+  std::vector<int> edge_start_, edge_count_, lonely_edges_, local_patch_, local_var_;
+  std::vector<std::array<int, 3>> local_face_edges_;
+  std::vector<char> local_removed_;
 };
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace cosk {
 struct CollapseParams {
   double shape_weight = 1.0;     ///< w_a, weight of the shape (line-quadric) cost, unitless
   double sampling_weight = 0.1;  ///< w_b, weight of the sampling (edge-length) cost, unitless
-  bool protect_cycles = true;    ///< refuse collapses that close a loop of face-less edges
+  bool protect_cycles = true;    ///< keep handles: refuse collapses that close a loop of
+                                 ///< face-less edges or lose a handle's cycle (see below)
   std::string name;              ///< shape name used in error messages (may be empty)
 };
 
@@ -25,11 +26,19 @@ struct CollapseParams {
 /// and F_b = |v_i - v_j| * sum_k |v_i - v_k| over the neighbours k of i. Only edges with at least
 /// one incident face are collapsed; edges left without faces are the skeleton's edges. A half-edge
 /// collapse never disconnects the complex, so the graph is connected for a connected input.
-/// Cycles: a collapse can only lose 1-cycles, never create them. Collapsing i->j when i and j
-/// share a neighbour k whose edges to both are already face-less (finished skeleton edges) would
-/// shrink the skeleton loop i-j-k around a handle to nothing; with `protect_cycles` such
-/// collapses are refused (short loops around a tube, which must vanish, still have faces then).
-/// Faces that only refused collapses could remove are cleared by a second, unguarded pass.
+/// Cycles: a collapse can only lose 1-cycles, never create them. Collapsing i->j contracts every
+/// loop i-j-k through a common neighbour k without a face ijk. With `protect_cycles`:
+/// - a collapse that would close a loop i-j-k of finished (face-less) skeleton edges is refused;
+/// - on a closed input surface of genus g (every edge in two faces), the rank of the complex's
+///   first homology mod 2 starts at 2g and may drop by at most g in all: the g loops around the
+///   tubes of the handles must vanish, the g along them are the skeleton's cycles. Whether a
+///   collapse lowers the rank is decided exactly: a contracted loop lowers it unless it bounds a
+///   set of faces (mod 2), found by a search grouping the faces around the loop, peeling faces
+///   that sit alone on an edge, and a small linear system over Z2 on the remaining patches. A
+///   loop that pinches off a part of the surface bounds and costs nothing; a loop around a
+///   handle does not and is kept once the budget is spent, however short the contraction made it.
+/// Faces that only refused collapses could remove are cleared by a second pass with the handle
+/// budget alone, then by an unguarded one.
 /// Deterministic: the queue orders by (cost, i, j); stale entries are discarded lazily.
 ///
 /// \param contracted `#V x 3` contracted positions with the original mesh's faces (`#F x 3`);
