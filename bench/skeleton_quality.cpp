@@ -1,7 +1,7 @@
 // Quality of a skeleton method on given meshes (not a timing benchmark):
 //
 //   mesh --> extract_skeleton_contraction (or _mcf) --> resample_skeleton (~100 edges)
-//        --> feature_transform
+//        --> keep_nodes_inside --> feature_transform
 //        --> connected? cycles == genus? edge count, fraction of nodes inside (winding number)
 //
 // usage: skeleton_quality [--method contraction|mcf] MESH.off...
@@ -13,6 +13,7 @@
 #include <cosk/skeleton/extract_skeleton_contraction.h>
 #include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/keep_nodes_inside.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
 
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
                                : extract_skeleton_contraction(mesh, {.name = path.string()});
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const Skeleton s = feature_transform(mesh, resample_skeleton(raw, {.target_edges = 100}));
+      const Skeleton s =
+          feature_transform(mesh, keep_nodes_inside(mesh, resample_skeleton(raw, {.target_edges = 100})));
       const SkeletonTopology t = skeleton_topology(s);
       const std::vector<bool> in = points_inside_mesh(mesh, s.nodes);
       const double inside =

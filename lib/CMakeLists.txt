@@ -35,6 +35,7 @@ set(COSK_CORE_SOURCES
   src/skeleton/feature_transform.cpp
   src/skeleton/extract_skeleton_contraction.cpp
   src/skeleton/detail/move_nodes_inside.cpp
+  src/skeleton/keep_nodes_inside.cpp
 
   # descriptors/ (geodesics: heat method, AGD, GB, shape context)
   src/descriptors/heat_geodesics.cpp

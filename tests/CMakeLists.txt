@@ -72,6 +72,7 @@ cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
   skeleton/resample_skeleton_test.cpp
   skeleton/feature_transform_test.cpp
+  skeleton/keep_nodes_inside_test.cpp
   skeleton/extract_skeleton_contraction_test.cpp
   mesh/points_inside_mesh_test.cpp
   mesh/points_inside_closed_mesh_test.cpp

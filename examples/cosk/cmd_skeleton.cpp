@@ -15,6 +15,7 @@
 #include <cosk/io/skeleton_io.h>
 #include <cosk/mesh/validate_mesh.h>
 #include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/keep_nodes_inside.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/skeleton/skeletonizer.h>
@@ -44,7 +45,7 @@ int run_skeleton(const SkeletonArgs& a) {
   const Skeletonizer skeletonize = make_skeletonizer(parse_skeleton_method(a.method), name);
   const Skeleton raw = skeletonize(mesh);
   const Skeleton resampled = resample_skeleton(raw, {.target_edges = a.edges});
-  const Skeleton skeleton = feature_transform(mesh, resampled);
+  const Skeleton skeleton = feature_transform(mesh, keep_nodes_inside(mesh, resampled));
   std::filesystem::path corr = a.out;
   corr.replace_extension(".corr");
   write_skeleton_ply(a.out, skeleton);

@@ -31,6 +31,7 @@
 #include <cosk/skeleton/extract_skeleton_contraction.h>
 #include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/keep_nodes_inside.h>
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/skeleton/skeletonizer.h>

@@ -11,6 +11,7 @@
 #include <cosk/skeleton/extract_skeleton_contraction.h>
 #include <cosk/skeleton/extract_skeleton_mcf.h>
 #include <cosk/skeleton/feature_transform.h>
+#include <cosk/skeleton/keep_nodes_inside.h>
 #include <cosk/skeleton/resample_skeleton.h>
 
 namespace cosk {
@@ -28,7 +29,7 @@ PipelineSteps default_pipeline_steps(const PipelineParams& params) {
       return extract_skeleton_contraction(mesh, p);
     };
   steps.refine_skeleton = [p = params.resample](const Mesh& mesh, const Skeleton& raw) {
-    return feature_transform(mesh, resample_skeleton(raw, p));
+    return feature_transform(mesh, keep_nodes_inside(mesh, resample_skeleton(raw, p)));
   };
   for (int k = 0; k < descriptor_count; ++k)
     steps.descriptors[static_cast<size_t>(k)] = [p = params.descriptors, k](const Mesh& mesh) {
