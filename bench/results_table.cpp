@@ -316,6 +316,18 @@ void diagnose(const Family& fam, const PipelineParams& params) {
       }
       rows.push_back({static_cast<int>(i), edge_truth(e), area(e), cdf});
     }
+    if (const char* dump = std::getenv("COSK_DUMP_EDGES"); dump && *dump) {
+      // research aid: shape, edge, end nodes, truth, area, then the five 50-bin CDFs
+      FILE* out = std::fopen((std::string(dump) + "_" + fam.name + ".csv").c_str(), i == 0 ? "w" : "a");
+      for (Eigen::Index e = 0; e < E; ++e) {
+        if (h.empty[static_cast<size_t>(e)]) continue;
+        std::fprintf(out, "%zu,%ld,%d,%d,%d,%.9g", i, static_cast<long>(e), s.skeleton.edges(e, 0),
+                     s.skeleton.edges(e, 1), edge_truth(e), area(e));
+        for (Eigen::Index b = 0; b < h.H.cols(); ++b) std::fprintf(out, ",%.6g", h.H(e, b));
+        std::fprintf(out, "\n");
+      }
+      std::fclose(out);
+    }
   }
   std::vector<LabelledShape> ls(n);
   for (size_t i = 0; i < n; ++i)

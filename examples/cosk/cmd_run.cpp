@@ -52,6 +52,7 @@ struct RunOptions {
   bool fail_fast = false;
   double time_budget = 0.0;
   double branch_context = 0.0;
+  std::string up = "y";  // up axis of the family, for the geodesic-distance-to-base descriptor
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
@@ -275,6 +276,12 @@ int run(const RunOptions& options) {
   params.error_policy = options.fail_fast ? ErrorPolicy::fail_fast : ErrorPolicy::skip_shape;
   params.shape_time_budget = options.time_budget;
   params.histograms.branch_context = options.branch_context;
+  if (options.up == "none") {
+    params.descriptors.gb.mode = BaseMode::geodesic_centre;
+  } else {
+    const int axis = options.up.back() - 'x';  // validated by the option's check
+    params.descriptors.gb.axis = Vec3::Unit(axis) * (options.up.front() == '-' ? -1.0 : 1.0);
+  }
   params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
@@ -357,6 +364,12 @@ void register_run(CLI::App& app, Action& selected) {
                   "mix each edge's histograms with its skeleton branch's, 0 (paper) .. 1 (whole "
                   "branch): for families whose parts are whole branches (bench/ACCURACY.md)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--up", options->up,
+                  "the family's up axis: the base of the geodesic-distance-to-base descriptor is "
+                  "the lowest part along it; 'none' for families not consistently oriented "
+                  "(orientation-free geodesic centre instead)")
+      ->check(CLI::IsMember({"x", "y", "z", "-x", "-y", "-z", "none"}))
+      ->capture_default_str();
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);

@@ -136,24 +136,24 @@ TEST(SynthFamily, NamesAreFamilyAndZeroPaddedIndex) {
 TEST(SynthFamily, QuadrupedLabelsSitWhereThePartsAre) {
   for (const SynthShape& s : family(SynthFamily::quadruped, 2)) {
     SCOPED_TRACE(s.name);
-    constexpr int x = 0, z = 2;
-    // 0 torso, 1 neck, 2 head, 3 leg, 4 tail; x points forward, z up.
+    constexpr int x = 0, y = 1;
+    // 0 torso, 1 neck, 2 head, 3 leg, 4 tail; x points forward, y up (the Princeton convention).
     EXPECT_GT(mean_coordinate(s, 2, x), mean_coordinate(s, 0, x));
     EXPECT_GT(mean_coordinate(s, 1, x), mean_coordinate(s, 0, x));
     EXPECT_LT(mean_coordinate(s, 4, x), mean_coordinate(s, 0, x));
-    EXPECT_LT(mean_coordinate(s, 3, z), mean_coordinate(s, 0, z));
-    EXPECT_GT(mean_coordinate(s, 2, z), mean_coordinate(s, 0, z));
+    EXPECT_LT(mean_coordinate(s, 3, y), mean_coordinate(s, 0, y));
+    EXPECT_GT(mean_coordinate(s, 2, y), mean_coordinate(s, 0, y));
   }
 }
 
 TEST(SynthFamily, HumanoidLabelsSitWhereThePartsAre) {
   for (const SynthShape& s : family(SynthFamily::humanoid, 2)) {
     SCOPED_TRACE(s.name);
-    constexpr int z = 2;
-    // 0 torso, 1 head, 2 arm, 3 leg; z up.
-    EXPECT_GT(mean_coordinate(s, 1, z), mean_coordinate(s, 0, z));
-    EXPECT_LT(mean_coordinate(s, 3, z), mean_coordinate(s, 0, z));
-    EXPECT_LT(mean_coordinate(s, 3, z), mean_coordinate(s, 2, z));
+    constexpr int y = 1;
+    // 0 torso, 1 head, 2 arm, 3 leg; y up.
+    EXPECT_GT(mean_coordinate(s, 1, y), mean_coordinate(s, 0, y));
+    EXPECT_LT(mean_coordinate(s, 3, y), mean_coordinate(s, 0, y));
+    EXPECT_LT(mean_coordinate(s, 3, y), mean_coordinate(s, 2, y));
   }
 }
 

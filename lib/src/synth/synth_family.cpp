@@ -254,6 +254,12 @@ SynthShape make_member(const SynthFamilyParams& params, int index, double h) {
       seen[static_cast<size_t>(label(f))] = true;
     }
     if (std::find(seen.begin(), seen.end(), false) != seen.end()) continue;
+    // Built z up; written y up (x forward, z right), the Princeton benchmark's convention, which
+    // the axis-based descriptors (geodesic distance to the base) default to. A proper rotation
+    // about x: orientation and labels are unchanged.
+    const MatX3d z_up = mesh.V;
+    mesh.V.col(1) = z_up.col(2);
+    mesh.V.col(2) = -z_up.col(1);
     shape.mesh = std::move(mesh);
     shape.face_label = std::move(label);
     return shape;

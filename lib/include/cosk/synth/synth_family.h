@@ -49,7 +49,8 @@ struct SynthFamilyParams {
                                   ///< closed genus-0 component (count)
 };
 
-/// One generated shape: a closed, 2-manifold, outward-oriented, genus-0 triangle mesh of one
+/// One generated shape, standing y up with x forward (the Princeton benchmark's convention): a
+/// closed, 2-manifold, outward-oriented, genus-0 triangle mesh of one
 /// component, with a ground-truth part label on every face.
 struct SynthShape {
   std::string name;                     ///< `<family>_<index>`, index zero-padded to 2+ digits
