@@ -426,12 +426,16 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.dense_max_rows = 0;
       p.cluster.neighbours = k;
     });
+  v.emplace_back("refine=off", [](P& p) { p.cluster.refine = false; });
   v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });
   for (int k = 0; k < descriptor_count; ++k)
     v.emplace_back(std::string("without ") + descriptor_names[k],
                    [k](P& p) { p.cluster.use_descriptor[static_cast<size_t>(k)] = false; });
   v.emplace_back("gb=lowest_along_axis",
                  [](P& p) { p.descriptors.gb.mode = BaseMode::lowest_along_axis; });
+  for (double f : {0.05, 0.1, 0.2})
+    v.emplace_back("gb=fraction " + std::to_string(f).substr(0, 4),
+                   [f](P& p) { p.descriptors.gb.base_fraction = f; });
   v.emplace_back("sc=peak", [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::peak; });
   v.emplace_back("sc=mean_cosine",
                  [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::mean_cosine; });

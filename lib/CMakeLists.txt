@@ -57,6 +57,7 @@ set(COSK_CORE_SOURCES
   src/family/aasc.cpp
   src/family/kmeans.cpp
   src/family/cluster_family.cpp
+  src/family/refine_clusters.cpp
 
   # prune/
   src/prune/prune_semantic.cpp

@@ -106,6 +106,7 @@ cosk_add_test(test_family
   family/aasc_test.cpp
   family/kmeans_test.cpp
   family/cluster_family_test.cpp
+  family/refine_clusters_test.cpp
 )
 
 # prune

@@ -53,7 +53,7 @@ Scored run_and_score(const std::vector<fs::path>& files, const std::vector<Eigen
   return {family_accuracy(predicted).accuracy, family_accuracy(one_label).accuracy};
 }
 
-Scored synthetic(SynthFamily which, int count) {
+Scored synthetic(SynthFamily which, int count, const PipelineParams& base = {}) {
   const fs::path dir = cosk::test::scratch_dir();
   std::vector<fs::path> files;
   std::vector<Eigen::VectorXi> truth;
@@ -62,7 +62,7 @@ Scored synthetic(SynthFamily which, int count) {
     write_off(files.back(), s.mesh);
     truth.push_back(s.face_label);
   }
-  return run_and_score(files, truth, static_cast<int>(synth_part_names(which).size()));
+  return run_and_score(files, truth, static_cast<int>(synth_part_names(which).size()), base);
 }
 
 struct PlierData {
@@ -103,7 +103,19 @@ TEST(FamilyAccuracy, SyntheticHumanoidsBeatOneLabelBaseline) {
   EXPECT_GT(s.accuracy, s.baseline + 0.1) << "accuracy " << s.accuracy << ", baseline " << s.baseline;
 }
 
-// Goal of issue 6, not met yet (quadrupeds ~0.62, humanoids ~0.66 on 6 shapes).
+// The Gaussian refinement of the clusters (refine_clusters) is on by default because it lifts
+// the families whose parts are elongated clouds in descriptor space (limbs); 4 shapes, seed 3:
+// quadrupeds and humanoids both gain (humanoids 0.735 -> 0.774).
+TEST(FamilyAccuracy, GaussianRefinementRaisesSyntheticAccuracy) {
+  PipelineParams plain;
+  plain.cluster.refine = false;
+  for (const SynthFamily which : {SynthFamily::quadruped, SynthFamily::humanoid}) {
+    const double refined = synthetic(which, 4).accuracy, without = synthetic(which, 4, plain).accuracy;
+    EXPECT_GT(refined, without + 0.03) << to_string(which) << ": " << refined << " vs " << without;
+  }
+}
+
+// Goal of issue 6, not met yet (6 shapes: quadrupeds 0.78, humanoids 0.78).
 TEST(FamilyAccuracy, DISABLED_SyntheticFamiliesReachNinetyFivePercent) {
   EXPECT_GE(synthetic(SynthFamily::quadruped, 4).accuracy, 0.95);
   EXPECT_GE(synthetic(SynthFamily::humanoid, 4).accuracy, 0.95);
@@ -113,14 +125,16 @@ TEST(FamilyAccuracy, DISABLED_SyntheticFamiliesReachNinetyFivePercent) {
 TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   const auto data = plier(8);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
-  PipelineParams linear;
+  // the kernel acts in the spectral step: compare it without the Gaussian refinement after it
+  PipelineParams squared_only, linear;
+  squared_only.cluster.refine = linear.cluster.refine = false;
   linear.cluster.kernel = AffinityKernel::paper_linear;
-  const Scored squared = run_and_score(data->files, data->truth, 3);
+  const Scored squared = run_and_score(data->files, data->truth, 3, squared_only);
   const Scored paper = run_and_score(data->files, data->truth, 3, linear);
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Regression guard for the whole pipeline on real data: measured 0.700 (one label 0.586).
+// Regression guard for the whole pipeline on real data: measured 0.697 (one label 0.586).
 TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");

@@ -168,6 +168,13 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
   if (over > C) {
     km.labels = merge_clusters(A, embedding.alpha, km.labels, over, C, params.linkage);
   }
+  if (params.refine) {
+    const Eigen::MatrixXd means = histogram_means(rows, descriptor_count, bins);
+    std::vector<Eigen::Index> in_use;
+    for (int k = 0; k < descriptor_count; ++k)
+      if (params.use_descriptor[static_cast<size_t>(k)]) in_use.push_back(k);
+    km.labels = refine_clusters(means(Eigen::all, in_use), km.labels, C, params.refinement);
+  }
 
   out.alpha = embedding.alpha;
   out.parts = C;

@@ -3,6 +3,7 @@
 /// The family-wide barrier: consistent part labels for every skeleton edge of every shape.
 
 #include <cosk/core/types.h>
+#include <cosk/family/refine_clusters.h>
 #include <cosk/family/compute_affinities.h>
 
 #include <array>
@@ -40,6 +41,10 @@ struct ClusterParams {
   /// descriptors whose affinity takes part (SDF, CF, SC, AGD, GB); a left-out W_k is zero and
   /// AASC gives it no weight (for ablations); at least one must be on
   std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};
+  /// Refine the k-means partition by `refine_clusters` on the per-edge means of the descriptors
+  /// in use (not in the paper; see `refine_clusters` for why and bench/ACCURACY.md for the gain).
+  bool refine = true;
+  RefineClustersParams refinement;  ///< its iterations and covariance regularisation
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):

@@ -1,0 +1,46 @@
+#pragma once
+/// \file
+/// Refinement of a family clustering: each cluster becomes a full-covariance Gaussian in the
+/// space of per-edge descriptor means, and edges move to their most likely cluster.
+
+#include <cosk/core/types.h>
+
+namespace cosk {
+
+/// Parameters of `refine_clusters`.
+struct RefineClustersParams {
+  int max_iterations = 50;       ///< classification-EM iterations at most, count
+  double regularisation = 1e-3;  ///< added to each covariance diagonal (features in [0, 1])
+};
+
+/// Per-edge mean value of each descriptor: `rows` holds one edge per row, `descriptors` blocks
+/// of `bins` normalised histogram bins over [0, 1]; the result has one column per block, the
+/// histogram's mean (bin centres). Rows of zeros give 0.
+/// \throws InvalidInput when `rows.cols() != descriptors * bins` or bins < 1
+Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, int bins);
+
+/// Classification EM (Celeux & Govaert 1992) from an initial partition: every cluster is fitted
+/// a Gaussian with full covariance (+ `regularisation` I) and a prior equal to its share of the
+/// rows, then every row takes the cluster of highest likelihood (ties: the lower index); repeat
+/// until no row moves or `max_iterations`.
+///
+/// Why: along a limb the descriptors vary continuously (AGD and the distance to the base grow
+/// toward the tip, the conformal factor falls), so a part is an elongated, curved cloud of
+/// edges; the spectral embedding and k-means of the paper favour compact, balanced clusters and
+/// cut such a cloud in two while merging small parts. A full covariance models the elongation
+/// and is invariant to the features' scales. Measured (bench/ACCURACY.md): family-matched
+/// accuracy up on every family tried.
+///
+/// A cluster never vanishes: when an update would leave a cluster with fewer rows than the
+/// feature dimension + 1 (too few for a covariance), refinement stops at the last partition.
+/// Labels are renumbered by first row, as `kmeans` numbers them. Deterministic: the result does
+/// not depend on the thread count.
+///
+/// \param features `#rows x p` (e.g. `histogram_means`), finite
+/// \param labels `#rows` initial cluster of each row, in [0, clusters)
+/// \throws InvalidInput on mismatched sizes, labels out of range, non-finite features,
+///         clusters < 1 or bad params
+Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
+                                int clusters, const RefineClustersParams& params = {});
+
+}  // namespace cosk

@@ -1,0 +1,116 @@
+#include <cosk/family/refine_clusters.h>
+
+#include <cosk/core/errors.h>
+#include <cosk/core/parallel_for.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace cosk {
+namespace {
+
+/// Labels renumbered in order of first appearance.
+Eigen::VectorXi renumber_by_first_row(const Eigen::VectorXi& labels, int clusters) {
+  std::vector<int> map(static_cast<size_t>(clusters), -1);
+  int next = 0;
+  Eigen::VectorXi out(labels.size());
+  for (Eigen::Index r = 0; r < labels.size(); ++r) {
+    int& m = map[static_cast<size_t>(labels(r))];
+    if (m < 0) m = next++;
+    out(r) = m;
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, int bins) {
+  if (bins < 1 || descriptors < 1 || rows.cols() != static_cast<Eigen::Index>(descriptors) * bins)
+    throw InvalidInput("histogram_means: " + std::to_string(rows.cols()) + " columns, expected " +
+                       std::to_string(descriptors) + " x " + std::to_string(bins) + " bins");
+  Eigen::MatrixXd means(rows.rows(), descriptors);
+  for (Eigen::Index r = 0; r < rows.rows(); ++r)
+    for (int k = 0; k < descriptors; ++k) {
+      double mass = 0.0, sum = 0.0;
+      for (int b = 0; b < bins; ++b) {
+        const double h = rows(r, static_cast<Eigen::Index>(k) * bins + b);
+        mass += h;
+        sum += h * (b + 0.5) / bins;
+      }
+      means(r, k) = mass > 0 ? sum / mass : 0.0;
+    }
+  return means;
+}
+
+Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
+                                int clusters, const RefineClustersParams& params) {
+  const Eigen::Index n = features.rows(), p = features.cols();
+  if (clusters < 1) throw InvalidInput("refine_clusters: clusters must be >= 1");
+  if (labels.size() != n)
+    throw InvalidInput("refine_clusters: " + std::to_string(labels.size()) + " labels for " +
+                       std::to_string(n) + " rows");
+  if (n > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= clusters))
+    throw InvalidInput("refine_clusters: a label is outside [0, " + std::to_string(clusters) + ")");
+  if (!features.allFinite()) throw InvalidInput("refine_clusters: non-finite features");
+  if (params.max_iterations < 0 || !(params.regularisation > 0) ||
+      !std::isfinite(params.regularisation))
+    throw InvalidInput("refine_clusters: max_iterations must be >= 0 and regularisation > 0");
+
+  Eigen::VectorXi current = labels;
+  for (int it = 0; it < params.max_iterations; ++it) {
+    // Fit: mean, covariance and prior of every cluster (sums in row order).
+    std::vector<Eigen::Index> count(static_cast<size_t>(clusters), 0);
+    for (Eigen::Index r = 0; r < n; ++r) ++count[static_cast<size_t>(current(r))];
+    for (Eigen::Index c : count)
+      if (c < p + 1) return renumber_by_first_row(current, clusters);
+    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(clusters, p);
+    for (Eigen::Index r = 0; r < n; ++r) mean.row(current(r)) += features.row(r);
+    for (int c = 0; c < clusters; ++c) mean.row(c) /= static_cast<double>(count[static_cast<size_t>(c)]);
+    std::vector<Eigen::MatrixXd> cov(static_cast<size_t>(clusters), Eigen::MatrixXd::Zero(p, p));
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const Eigen::RowVectorXd d = features.row(r) - mean.row(current(r));
+      cov[static_cast<size_t>(current(r))] += d.transpose() * d;
+    }
+    std::vector<Eigen::LLT<Eigen::MatrixXd>> factor(static_cast<size_t>(clusters));
+    Eigen::VectorXd constant(clusters);  // log prior - log det / 2
+    for (int c = 0; c < clusters; ++c) {
+      Eigen::MatrixXd& S = cov[static_cast<size_t>(c)];
+      S /= static_cast<double>(count[static_cast<size_t>(c)]);
+      S.diagonal().array() += params.regularisation;
+      factor[static_cast<size_t>(c)].compute(S);
+      const Eigen::MatrixXd L = factor[static_cast<size_t>(c)].matrixL();
+      constant(c) = std::log(static_cast<double>(count[static_cast<size_t>(c)]) / static_cast<double>(n)) -
+                    L.diagonal().array().log().sum();
+    }
+    // Assign: every row to its most likely cluster.
+    Eigen::VectorXi next(n);
+    cosk::parallel_for(Eigen::Index{0}, n, [&](Eigen::Index r) {
+      double best = -std::numeric_limits<double>::infinity();
+      int arg = current(r);
+      for (int c = 0; c < clusters; ++c) {
+        const Eigen::VectorXd d = (features.row(r) - mean.row(c)).transpose();
+        const Eigen::VectorXd z = factor[static_cast<size_t>(c)].matrixL().solve(d);
+        const double ll = constant(c) - 0.5 * z.squaredNorm();
+        if (ll > best) {
+          best = ll;
+          arg = c;
+        }
+      }
+      next(r) = arg;
+    });
+    if (next == current) break;
+    std::vector<Eigen::Index> next_count(static_cast<size_t>(clusters), 0);
+    for (Eigen::Index r = 0; r < n; ++r) ++next_count[static_cast<size_t>(next(r))];
+    bool starved = false;
+    for (Eigen::Index c : next_count) starved = starved || c < p + 1;
+    if (starved) break;  // keep every cluster: stop at the last partition
+    current = std::move(next);
+  }
+  return renumber_by_first_row(current, clusters);
+}
+
+}  // namespace cosk

@@ -1,0 +1,107 @@
+#include <cosk/core/errors.h>
+#include <cosk/family/kmeans.h>
+#include <cosk/family/refine_clusters.h>
+
+#include <gtest/gtest.h>
+#include <oneapi/tbb/global_control.h>
+
+#include <cmath>
+#include <random>
+
+using namespace cosk;
+
+namespace {
+
+/// Two long, thin, parallel clouds in the plane (length 1 along x, width 0.02, 0.1 apart in y):
+/// `truth` says which one a point is in.
+Eigen::MatrixXd parallel_clouds(int per_cloud, Eigen::VectorXi& truth) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> along(0.0, 1.0), across(-0.01, 0.01);
+  Eigen::MatrixXd x(2 * per_cloud, 2);
+  truth.resize(2 * per_cloud);
+  for (int i = 0; i < 2 * per_cloud; ++i) {
+    truth(i) = i % 2;
+    x(i, 0) = along(rng);
+    x(i, 1) = 0.1 * truth(i) + across(rng);
+  }
+  return x;
+}
+
+double agreement(const Eigen::VectorXi& a, const Eigen::VectorXi& b) {  // two clusters, up to swap
+  const double same = (a.array() == b.array()).cast<double>().mean();
+  return std::max(same, 1.0 - same);
+}
+
+}  // namespace
+
+// k-means cuts two long parallel clouds across (left half / right half: lower inertia); the
+// Gaussians of the refinement take the clouds' elongation and separate them along their length.
+TEST(RefineClusters, SeparatesElongatedCloudsThatKMeansCutsAcross) {
+  Eigen::VectorXi truth;
+  const Eigen::MatrixXd x = parallel_clouds(200, truth);
+  const KMeansResult km = kmeans(x, {.clusters = 2, .restarts = 10, .seed = 1});
+  ASSERT_LT(agreement(km.labels, truth), 0.8) << "the start should be the wrong cut";
+  const Eigen::VectorXi refined = refine_clusters(x, km.labels, 2, {.regularisation = 1e-6});
+  EXPECT_GT(agreement(refined, truth), 0.98);
+}
+
+TEST(RefineClusters, KeepsAGoodPartitionAndNumbersClustersByFirstRow) {
+  Eigen::VectorXi truth;
+  const Eigen::MatrixXd x = parallel_clouds(100, truth);
+  const Eigen::VectorXi swapped = 1 - truth.array();  // row 0 is in cluster 1
+  const Eigen::VectorXi refined = refine_clusters(x, swapped, 2, {.regularisation = 1e-6});
+  EXPECT_EQ(refined(0), 0);
+  EXPECT_EQ(refined, truth);  // truth(0) == 0: same partition, renumbered
+}
+
+TEST(RefineClusters, NeverEmptiesACluster) {
+  // A cluster of three far points inside a dense cloud: they would all move out.
+  Eigen::MatrixXd x(60, 2);
+  Eigen::VectorXi labels = Eigen::VectorXi::Zero(60);
+  for (int i = 0; i < 60; ++i) x.row(i) << std::cos(i * 0.1), std::sin(i * 0.1);
+  labels(10) = labels(30) = labels(50) = 1;
+  const Eigen::VectorXi refined = refine_clusters(x, labels, 2);
+  EXPECT_GE((refined.array() == 1).count(), 3);
+  EXPECT_GE((refined.array() == 0).count(), 3);
+}
+
+TEST(RefineClusters, SameResultAtOneAndTwoThreads) {
+  Eigen::VectorXi truth;
+  const Eigen::MatrixXd x = parallel_clouds(300, truth);
+  const KMeansResult km = kmeans(x, {.clusters = 2, .restarts = 4, .seed = 3});
+  Eigen::VectorXi one, two;
+  {
+    oneapi::tbb::global_control c(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+    one = refine_clusters(x, km.labels, 2);
+  }
+  {
+    oneapi::tbb::global_control c(oneapi::tbb::global_control::max_allowed_parallelism, 2);
+    two = refine_clusters(x, km.labels, 2);
+  }
+  EXPECT_EQ(one, two);
+}
+
+TEST(RefineClusters, HistogramMeansAreTheBinCentres) {
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(2, 2 * 4);
+  rows(0, 1) = 1.0;                    // descriptor 0: all in bin 1 of 4 -> 0.375
+  rows(0, 4 + 3) = 2.0;                // descriptor 1: unnormalised, bin 3 -> 0.875
+  rows(1, 0) = rows(1, 3) = 0.5;       // half in bin 0, half in bin 3 -> 0.5; descriptor 1 empty
+  const Eigen::MatrixXd m = histogram_means(rows, 2, 4);
+  EXPECT_DOUBLE_EQ(m(0, 0), 0.375);
+  EXPECT_DOUBLE_EQ(m(0, 1), 0.875);
+  EXPECT_DOUBLE_EQ(m(1, 0), 0.5);
+  EXPECT_DOUBLE_EQ(m(1, 1), 0.0);
+  EXPECT_THROW(histogram_means(rows, 3, 4), InvalidInput);
+}
+
+TEST(RefineClusters, RejectsBadInput) {
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(10, 2);
+  const Eigen::VectorXi labels = Eigen::VectorXi::Zero(10);
+  EXPECT_THROW(refine_clusters(x, Eigen::VectorXi::Zero(9), 2), InvalidInput);
+  EXPECT_THROW(refine_clusters(x, Eigen::VectorXi::Constant(10, 2), 2), InvalidInput);
+  EXPECT_THROW(refine_clusters(x, labels, 0), InvalidInput);
+  EXPECT_THROW(refine_clusters(x, labels, 2, {.regularisation = 0}), InvalidInput);
+  Eigen::MatrixXd bad = x;
+  bad(3, 1) = std::nan("");
+  EXPECT_THROW(refine_clusters(bad, labels, 2), InvalidInput);
+}
