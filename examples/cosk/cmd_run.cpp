@@ -53,6 +53,7 @@ struct RunOptions {
   double time_budget = 0.0;
   double branch_context = 0.0;
   std::string up = "y";  // up axis of the family, for the geodesic-distance-to-base descriptor
+  bool no_refine = false;  // the paper's plain AASC + k-means, without refine_clusters
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
@@ -282,6 +283,7 @@ int run(const RunOptions& options) {
     const int axis = options.up.back() - 'x';  // validated by the option's check
     params.descriptors.gb.axis = Vec3::Unit(axis) * (options.up.front() == '-' ? -1.0 : 1.0);
   }
+  params.cluster.refine = !options.no_refine;
   params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
@@ -370,6 +372,9 @@ void register_run(CLI::App& app, Action& selected) {
                   "(orientation-free geodesic centre instead)")
       ->check(CLI::IsMember({"x", "y", "z", "-x", "-y", "-z", "none"}))
       ->capture_default_str();
+  sub->add_flag("--no-refine", options->no_refine,
+                "cluster as the paper does (AASC + k-means), without the Gaussian refinement of "
+                "the clusters (refine_clusters, bench/ACCURACY.md)");
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);

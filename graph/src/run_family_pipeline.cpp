@@ -61,24 +61,24 @@ auto handed_off(Body body) {
 // each node returns a copy with one more result filled in.
 struct Token {
   int index = -1;  // position in name order
-  ShapeOutcome shape;
-  Shared<Mesh> raw;                      // read, not yet validated
-  Shared<Skeleton> initial;              // raw skeleton, before resampling
-  std::shared_ptr<const ShapeFailure> failure;
-  std::map<std::string, double> seconds;  // busy time per stage
-  Clock::time_point start;
-  std::string cache_key;  // "" when the run has no cache (or the file is unreadable)
+  ShapeOutcome shape{};
+  Shared<Mesh> raw{};                    // read, not yet validated
+  Shared<Skeleton> initial{};            // raw skeleton, before resampling
+  std::shared_ptr<const ShapeFailure> failure{};
+  std::map<std::string, double> seconds{};  // busy time per stage
+  Clock::time_point start{};
+  std::string cache_key{};  // "" when the run has no cache (or the file is unreadable)
   bool cached = false;    // per-shape results restored from the cache: skip to the barrier
-  Handoff handoff;        // last: see Handoff
+  Handoff handoff{};      // last: see Handoff
 };
 
 // One descriptor of one shape, joined back by key.
 struct DescriptorToken {
   int index = -1;
-  Shared<Eigen::VectorXd> values;
-  std::shared_ptr<const ShapeFailure> failure;
+  Shared<Eigen::VectorXd> values{};
+  std::shared_ptr<const ShapeFailure> failure{};
   double seconds = 0.0;
-  Handoff handoff;  // last: see Handoff
+  Handoff handoff{};  // last: see Handoff
 };
 
 // The shapes that reached the barrier, name order. Shared, not copied: TBB copies every message

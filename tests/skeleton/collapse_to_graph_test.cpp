@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <map>
+#include <vector>
+
 using namespace cosk;
 
 namespace {
@@ -21,6 +25,62 @@ void expect_total_correspondence(const Mesh& mesh, const Skeleton& s) {
     ++used[static_cast<size_t>(s.vertex_to_node(v))];
   }
   for (int u : used) EXPECT_GT(u, 0);
+}
+
+
+/// The boundary of a plate of unit voxels, `2 holes + 1` long, 3 wide and `thickness` thick, with
+/// `holes` one-voxel holes through it along its middle row: a closed, blocky genus-`holes`
+/// surface (two triangles per exposed voxel face, outward).
+Mesh holed_plate(int holes, int thickness = 1) {
+  const int nx = 2 * holes + 1, ny = 3, nz = thickness;
+  auto solid = [&](int x, int y, int z) {
+    if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return false;
+    return !(y == 1 && x % 2 == 1);
+  };
+  std::map<std::array<int, 3>, int> index;
+  std::vector<Vec3> points;
+  auto vertex = [&](int x, int y, int z) {
+    const auto [it, fresh] = index.emplace(std::array<int, 3>{x, y, z}, static_cast<int>(points.size()));
+    if (fresh) points.emplace_back(x, y, z);
+    return it->second;
+  };
+  std::vector<std::array<int, 3>> tris;
+  for (int x = 0; x < nx; ++x)
+    for (int y = 0; y < ny; ++y)
+      for (int z = 0; z < nz; ++z) {
+        if (!solid(x, y, z)) continue;
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side : {0, 1}) {
+            std::array<int, 3> n = {x, y, z};
+            n[axis] += side ? 1 : -1;
+            if (solid(n[0], n[1], n[2])) continue;
+            // the face's corners, counter-clockwise seen from outside
+            const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+            std::array<std::array<int, 3>, 4> c;
+            for (int k = 0; k < 4; ++k) {
+              c[k] = {x, y, z};
+              c[k][axis] += side;
+              c[k][u] += (k == 1 || k == 2) ? 1 : 0;
+              c[k][w] += (k >= 2) ? 1 : 0;
+            }
+            std::array<int, 4> id;
+            for (int k = 0; k < 4; ++k) id[k] = vertex(c[k][0], c[k][1], c[k][2]);
+            if (side) {
+              tris.push_back({id[0], id[1], id[2]});
+              tris.push_back({id[0], id[2], id[3]});
+            } else {
+              tris.push_back({id[0], id[2], id[1]});
+              tris.push_back({id[0], id[3], id[2]});
+            }
+          }
+      }
+  Mesh m;
+  m.V.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t i = 0; i < points.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  m.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (int c = 0; c < 3; ++c) m.F(static_cast<Eigen::Index>(i), c) = tris[i][c];
+  return m;
 }
 
 }  // namespace
@@ -73,6 +133,22 @@ TEST(CollapseToGraph, UncontractedTorusKeepsOneCycle) {
     EXPECT_EQ(t.cycles, 1) << "minor radius " << minor;
     expect_total_correspondence(torus, s);
   }
+}
+
+// Blocky surfaces of genus 2 and 6, uncontracted: the guarded collapse can get stuck on a few
+// faces (every remaining collapse would lose a handle's cycle); the stuck faces are then removed
+// without changing the cycles instead of falling back to the unguarded pass.
+TEST(CollapseToGraph, HoledPlatesKeepEveryHandle) {
+  for (const int holes : {2, 6})
+    for (const int thickness : {1, 2}) {
+      const Mesh plate = holed_plate(holes, thickness);
+      ASSERT_EQ(euler_characteristic(plate), 2 - 2 * holes);
+      const Skeleton s = collapse_to_graph(plate);
+      const SkeletonTopology t = skeleton_topology(s);
+      EXPECT_TRUE(t.connected()) << holes << " holes";
+      EXPECT_EQ(t.cycles, holes) << holes << " holes, thickness " << thickness;
+      expect_total_correspondence(plate, s);
+    }
 }
 
 TEST(CollapseToGraph, UncontractedSphereStillGivesAConnectedTree) {

@@ -42,7 +42,14 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                         {"parts_requested", params.parts},
                         {"seed", params.seed},
                         {"target_edges", params.resample.target_edges},
-                        {"histogram_bins", params.histograms.bins}};
+                        {"histogram_bins", params.histograms.bins},
+                        {"branch_context", params.histograms.branch_context},
+                        {"gb_base", params.descriptors.gb.mode == BaseMode::geodesic_centre
+                                        ? "geodesic_centre"
+                                        : "lowest_along_axis"},
+                        {"gb_axis", {params.descriptors.gb.axis.x(), params.descriptors.gb.axis.y(),
+                                     params.descriptors.gb.axis.z()}},
+                        {"refine_clusters", params.cluster.refine}};
   json["parts"] = result.clustering.parts;
   json["parts_suggested"] = result.clustering.parts_suggested;
   json["aasc_iterations"] = result.clustering.iterations;

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace cosk {
 namespace {
 
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;  // 2: skeletons keep handles, nodes kept inside
 constexpr std::array<char, 8> kMagic = {'C', 'O', 'S', 'K', 'C', 'A', 'C', 'H'};
 
 // FNV-1a, 64 bit: stable across platforms and runs (std::hash is neither).

@@ -128,8 +128,8 @@ class Collapser {
       faces_[f] = t;
       for (int c = 0; c < 3; ++c) {
         vfaces_[t[c]].push_back(static_cast<int>(f));
-        adj_[t[c]].push_back(t[(c + 1) % 3]);
-        adj_[t[c]].push_back(t[(c + 2) % 3]);
+        for (int o : {t[(c + 1) % 3], t[(c + 2) % 3]})
+          if (o != t[c]) adj_[t[c]].push_back(o);  // a degenerate face joins no vertex to itself
       }
     }
     for (auto& n : adj_) {
@@ -141,11 +141,10 @@ class Collapser {
       const auto& t = faces_[f];
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) kill_face(static_cast<int>(f));
     }
-    handle_budget_ = closed_surface_genus();
+    genus_ = closed_surface_genus();
+    handle_budget_ = genus_;
     face_seen_.assign(faces_.size(), 0);
-    face_local_stamp_.assign(faces_.size(), 0);
     face_group_.assign(faces_.size(), 0);
-    face_local_.assign(faces_.size(), 0);
     // Each vertex's quadric: the lines of its incident edges.
     for (int i = 0; i < nv_; ++i)
       for (int j : adj_[i])
@@ -158,36 +157,83 @@ class Collapser {
 
   void run() {
     // First pass: never close a cycle of finished (face-less) skeleton edges, and never lose more
-    // 1-cycles than the surface has handles (see handle_loops_killed). A second pass keeps only
-    // the handle budget, a third has no guard; each only clears the faces the one before left.
-    enum class Guard { all, handles, none };
-    const Guard first = params_.protect_cycles ? Guard::all : Guard::none;
-    for (const Guard guard : {first, Guard::handles, Guard::none}) {
-      if (guard != first && !faces_left()) break;
-      if (guard == Guard::handles && first == Guard::none) continue;
-      const bool protect = guard == Guard::all;
-      const bool budget = guard != Guard::none && handle_budget_ >= 0;
-      heap_.clear();
-      for (int i = 0; i < nv_; ++i)
-        if (alive_[i])
-          for (int j : adj_[i]) push(i, j);
-      while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), Later{});
-        const Candidate c = heap_.back();
-        heap_.pop_back();
-        if (!alive_[c.from] || !alive_[c.to]) continue;
-        if (out_stamp_[c.from] != c.stamp_from || in_stamp_[c.to] != c.stamp_to) continue;
-        if (!adjacent(c.from, c.to) || !has_face(c.from, c.to)) continue;
-        if (protect && closes_skeleton_cycle(c.from, c.to)) continue;
-        if (budget) {
-          const int handles = handle_loops_killed(c.from, c.to);
-          if (handles > handle_budget_) continue;
-          handle_budget_ -= handles;
+    // 1-cycles than the surface has handles (see handle_loops_killed). Then passes that keep only
+    // the handle budget, each after removing faces that block every collapse in a way that keeps
+    // the cycles (remove_stuck_faces); a last pass without guard clears whatever is left.
+    const bool budget = handle_budget_ >= 0;
+    if (params_.protect_cycles) {
+      collapse_pass(/*protect=*/true, budget);
+      if (budget)
+        while (faces_left()) {
+          collapse_pass(/*protect=*/false, budget);
+          if (!faces_left() || !remove_stuck_faces()) break;
         }
-        collapse(c.from, c.to);
-      }
-      if (guard == Guard::none) break;
     }
+    if (faces_left()) collapse_pass(/*protect=*/false, /*budget=*/false);
+  }
+
+  /// Collapses the cheapest allowed half-edge until none is left.
+  void collapse_pass(bool protect, bool budget) {
+    heap_.clear();
+    for (int i = 0; i < nv_; ++i)
+      if (alive_[i])
+        for (int j : adj_[i]) push(i, j);
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), Later{});
+      const Candidate c = heap_.back();
+      heap_.pop_back();
+      if (!alive_[c.from] || !alive_[c.to]) continue;
+      if (out_stamp_[c.from] != c.stamp_from || in_stamp_[c.to] != c.stamp_to) continue;
+      if (!adjacent(c.from, c.to) || !has_face(c.from, c.to)) continue;
+      if (protect && closes_skeleton_cycle(c.from, c.to)) continue;
+      if (budget) {
+        const int handles = handle_loops_killed(c.from, c.to);
+        if (handles > handle_budget_) continue;
+        handle_budget_ -= handles;
+      }
+      collapse(c.from, c.to);
+    }
+  }
+
+  /// When every collapse is refused (e.g. four mutually joined vertices with one face left, where
+  /// contracting any edge of the face closes a loop that bounds nothing), removes faces without
+  /// changing the 1-cycles: first every face with an edge no other face shares, together with
+  /// that edge (an elementary collapse: same homotopy type), repeatedly; else one face whose
+  /// boundary still bounds the other faces (it lies on a closed 2-cycle: only that 2-cycle goes).
+  /// Returns whether anything was removed.
+  bool remove_stuck_faces() {
+    bool removed = false;
+    for (bool again = true; again;) {
+      again = false;
+      for (size_t f = 0; f < faces_.size(); ++f) {
+        if (!face_alive_[f]) continue;
+        const auto t = faces_[f];
+        for (int c = 0; c < 3; ++c) {
+          const int u = t[c], v = t[(c + 1) % 3];
+          if (faces_on_edge(u, v) != 1) continue;
+          kill_face(static_cast<int>(f));
+          erase_sorted(adj_[u], v);
+          erase_sorted(adj_[v], u);
+          again = removed = true;
+          break;
+        }
+      }
+    }
+    if (removed) return true;
+    for (size_t f = 0; f < faces_.size(); ++f) {
+      if (!face_alive_[f]) continue;
+      const auto t = faces_[f];
+      kill_face(static_cast<int>(f));
+      if (chain_bounds({edge(t[0], t[1]), edge(t[1], t[2]), edge(t[0], t[2])})) return true;
+      revive_face(static_cast<int>(f));
+    }
+    return false;
+  }
+
+  int faces_on_edge(int u, int v) const {
+    int count = 0;
+    for (int f : vfaces_[u]) count += contains(faces_[f], v) ? 1 : 0;
+    return count;
   }
 
   bool faces_left() const {
@@ -295,6 +341,7 @@ class Collapser {
   /// skeleton's cycles, so at most g may be lost in all (`handle_budget_`). A loop that bounds
   /// (pinches off a part of the surface) loses nothing.
   int handle_loops_killed(int i, int j) {
+    if (genus_ == 0) return 0;  // the first homology is 0 and cannot grow: nothing to lose
     std::vector<int>& ks = loop_tips_;
     ks.clear();
     const auto& a = adj_[i];
@@ -313,11 +360,14 @@ class Collapser {
     }
     const int loops = static_cast<int>(ks.size());
     if (loops == 0) return 0;
-    if (loops > 4) {  // rare: bound the 2^loops tests by counting each loop alone (never fewer)
-      int count = 0;
-      for (int k : ks) count += chain_bounds({edge(i, j), edge(j, k), edge(i, k)}) ? 0 : 1;
-      return count;
+    // Each loop alone first: if all bound, so do their sums (boundaries form a subspace).
+    int alone = 0;
+    for (int k : ks) {
+      alone += chain_bounds({edge(i, j), edge(j, k), edge(i, k)}) ? 0 : 1;
+      if (alone > 0 && handle_budget_ == 0) return alone;  // any loss is refused: stop here
     }
+    if (alone <= 1 || loops > 4) return alone;  // exact when at most one does not bound; else
+                                                // (rare, > 4 loops) never an underestimate
     // The sums of loops that bound form a subspace: 2^bounding - 1 non-empty masks.
     int bounding_masks = 0;
     for (unsigned mask = 1; mask < (1u << loops); ++mask) {
@@ -438,11 +488,6 @@ class Collapser {
   bool faces_bound_chain(const std::vector<int>& faces, const Chain& chain) {
     const int n = static_cast<int>(faces.size());
     if (n == 0) return false;
-    ++local_stamp_;
-    for (int a = 0; a < n; ++a) {
-      face_local_stamp_[faces[a]] = local_stamp_;
-      face_local_[faces[a]] = a;
-    }
     // Non-loop edges as (key, local face), grouped by key.
     std::vector<std::pair<std::uint64_t, int>>& entries = edge_entries_;
     entries.clear();
@@ -583,6 +628,11 @@ class Collapser {
     for (int c = 0; c < 3; ++c) erase_value(vfaces_[t[c]], f);
   }
 
+  void revive_face(int f) {
+    face_alive_[f] = 1;
+    for (int v : faces_[f]) vfaces_[v].push_back(f);
+  }
+
   static bool same_triangle(std::array<int, 3> a, std::array<int, 3> b) {
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
@@ -662,11 +712,12 @@ class Collapser {
   std::vector<std::uint32_t> in_stamp_;
   std::vector<char> mark_;
   std::vector<Candidate> heap_;
-  int handle_budget_ = -1;                  // non-separating loops that may still be contracted
-  // Scratch space of loop_bounds / faces_bound_loop, kept to avoid reallocation.
-  std::vector<std::uint32_t> face_seen_, face_local_stamp_;
-  std::uint32_t seen_stamp_ = 0, local_stamp_ = 0;
-  std::vector<int> face_group_, face_local_;
+  int genus_ = -1;                          // of the input when a closed surface, else -1
+  int handle_budget_ = -1;                  // 1-cycles that may still be lost (see run)
+  // Scratch space of chain_bounds / faces_bound_chain, kept to avoid reallocation.
+  std::vector<std::uint64_t> face_seen_;  // stamped marks: 64 bits never wrap
+  std::uint64_t seen_stamp_ = 0;
+  std::vector<int> face_group_;
   std::vector<std::pair<int, int>> bfs_queue_;
   std::vector<int> side_faces_, group_parent_, group_pending_, group_faces_;
   std::vector<std::pair<std::uint64_t, int>> edge_entries_;

@@ -30,9 +30,9 @@ struct GraphOptions {
   bool retain_meshes = true;
   /// Set to true from any thread to stop the run: shapes not yet done are recorded as failed
   /// ("cancelled") and the result has `cancelled == true`.
-  std::shared_ptr<std::atomic<bool>> cancel;
-  std::function<void(const Progress&)> on_progress;        ///< called after each shape step
-  std::function<void(const ShapeOutcome&)> on_shape_done;  ///< called once per finished shape
+  std::shared_ptr<std::atomic<bool>> cancel{};
+  std::function<void(const Progress&)> on_progress{};      ///< called after each shape step
+  std::function<void(const ShapeOutcome&)> on_shape_done{};  ///< called once per finished shape
   Tracer* tracer = nullptr;  ///< records a span per stage and shape when set
 };
 

@@ -44,8 +44,8 @@ struct Mesh {
 struct Skeleton {
   MatX3d nodes;                  ///< `#N x 3` node positions
   MatX2i edges;                  ///< `#E x 2` node indices, each edge once, `edges(e,0) != edges(e,1)`
-  Eigen::VectorXi vertex_to_node;  ///< `#V` skeleton node of every mesh vertex
-  Eigen::VectorXi face_to_edge;    ///< `#F` skeleton edge of every face (the feature transform);
+  Eigen::VectorXi vertex_to_node{};  ///< `#V` skeleton node of every mesh vertex
+  Eigen::VectorXi face_to_edge{};    ///< `#F` skeleton edge of every face (the feature transform);
                                    ///< empty until `feature_transform` ran
 };
 

@@ -44,7 +44,7 @@ struct ClusterParams {
   /// Refine the k-means partition by `refine_clusters` on the per-edge means of the descriptors
   /// in use (not in the paper; see `refine_clusters` for why and bench/ACCURACY.md for the gain).
   bool refine = true;
-  RefineClustersParams refinement;  ///< its iterations and covariance regularisation
+  RefineClustersParams refinement{};  ///< its iterations and covariance regularisation
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):

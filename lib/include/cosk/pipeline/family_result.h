@@ -18,16 +18,16 @@ struct ShapeOutcome {
   std::filesystem::path path;   ///< input file
   int vertices = 0;             ///< vertices of the validated mesh
   int faces = 0;                ///< faces of the validated mesh
-  Shared<Mesh> mesh;            ///< validated mesh (null when the engine was asked not to keep
+  Shared<Mesh> mesh{};            ///< validated mesh (null when the engine was asked not to keep
                                 ///< meshes: see GraphOptions::retain_meshes)
-  Eigen::VectorXi input_face;   ///< `#F_input` validated face of every input face (input order)
-  Shared<Skeleton> skeleton;    ///< resampled initial skeleton with its feature transform
-  Shared<FaceDescriptors> descriptors;  ///< `#F x 5`, normalised (null when meshes not kept)
-  Shared<EdgeHistograms> histograms;    ///< per skeleton edge
-  Eigen::VectorXi cluster_labels;       ///< `#E` k-means labels of the skeleton's edges
-  Eigen::VectorXi semantic_labels;      ///< `#E` labels after semantic pruning
-  Shared<CoSkeleton> coskeleton;        ///< pruned, labelled skeleton
-  Shared<Segmentation> segmentation;    ///< per-face labels
+  Eigen::VectorXi input_face{};   ///< `#F_input` validated face of every input face (input order)
+  Shared<Skeleton> skeleton{};    ///< resampled initial skeleton with its feature transform
+  Shared<FaceDescriptors> descriptors{};  ///< `#F x 5`, normalised (null when meshes not kept)
+  Shared<EdgeHistograms> histograms{};    ///< per skeleton edge
+  Eigen::VectorXi cluster_labels{};       ///< `#E` k-means labels of the skeleton's edges
+  Eigen::VectorXi semantic_labels{};      ///< `#E` labels after semantic pruning
+  Shared<CoSkeleton> coskeleton{};        ///< pruned, labelled skeleton
+  Shared<Segmentation> segmentation{};    ///< per-face labels
 };
 
 /// A shape the run could not process.
@@ -35,8 +35,8 @@ struct ShapeFailure {
   std::string name;            ///< file stem
   std::filesystem::path path;  ///< input file
   std::string stage;           ///< stage that failed ("read", "validate", "skeleton", ...)
-  std::string error;           ///< exception kind: InvalidInput, IoError, SolverError, ...
-  std::string message;         ///< one line naming the file and what is wrong
+  std::string error{};           ///< exception kind: InvalidInput, IoError, SolverError, ...
+  std::string message{};         ///< one line naming the file and what is wrong
 };
 
 struct FamilyResult {

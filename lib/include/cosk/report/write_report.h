@@ -22,7 +22,7 @@ namespace cosk {
 
 struct ReportParams {
   std::string title = "cosk co-skeleton report";  ///< page title and heading
-  std::map<std::string, double> accuracy;  ///< per-shape accuracy in [0, 1] by name (truth
+  std::map<std::string, double> accuracy{};  ///< per-shape accuracy in [0, 1] by name (truth
                                            ///< given); empty: no accuracy section
   double family_accuracy = -1.0;           ///< family accuracy in [0, 1]; < 0: not shown
   Embedding2dParams embedding{};           ///< the 2-D embedding of the spectral rows

@@ -37,8 +37,10 @@ struct CollapseParams {
 ///   that sit alone on an edge, and a small linear system over Z2 on the remaining patches. A
 ///   loop that pinches off a part of the surface bounds and costs nothing; a loop around a
 ///   handle does not and is kept once the budget is spent, however short the contraction made it.
-/// Faces that only refused collapses could remove are cleared by a second pass with the handle
-/// budget alone, then by an unguarded one.
+/// Faces that only refused collapses could remove are cleared by passes with the handle budget
+/// alone, each after removing faces that keep every collapse refused without changing the
+/// cycles (a face with an edge no other face shares, with that edge; or a face on a closed
+/// 2-cycle); an unguarded pass clears anything left. Genus-0 inputs skip the homology tests.
 /// Deterministic: the queue orders by (cost, i, j); stale entries are discarded lazily.
 ///
 /// \param contracted `#V x 3` contracted positions with the original mesh's faces (`#F x 3`);
