@@ -4,6 +4,7 @@
 #include <cosk/core/parallel_for.h>
 
 #include <Eigen/Cholesky>
+#include <tbb/blocked_range.h>
 
 #include <cmath>
 #include <limits>
@@ -75,32 +76,40 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
       const Eigen::RowVectorXd d = features.row(r) - mean.row(current(r));
       cov[static_cast<size_t>(current(r))] += d.transpose() * d;
     }
-    std::vector<Eigen::LLT<Eigen::MatrixXd>> factor(static_cast<size_t>(clusters));
+    std::vector<Eigen::MatrixXd> lower(static_cast<size_t>(clusters));  // Cholesky factors L
     Eigen::VectorXd constant(clusters);  // log prior - log det / 2
     for (int c = 0; c < clusters; ++c) {
       Eigen::MatrixXd& S = cov[static_cast<size_t>(c)];
       S /= static_cast<double>(count[static_cast<size_t>(c)]);
       S.diagonal().array() += params.regularisation;
-      factor[static_cast<size_t>(c)].compute(S);
-      const Eigen::MatrixXd L = factor[static_cast<size_t>(c)].matrixL();
+      lower[static_cast<size_t>(c)] = Eigen::LLT<Eigen::MatrixXd>(S).matrixL();
       constant(c) = std::log(static_cast<double>(count[static_cast<size_t>(c)]) / static_cast<double>(n)) -
-                    L.diagonal().array().log().sum();
+                    lower[static_cast<size_t>(c)].diagonal().array().log().sum();
     }
-    // Assign: every row to its most likely cluster.
+    // Assign: every row to its most likely cluster (-|L^-1 (x - mean)|^2 / 2 + constant).
     Eigen::VectorXi next(n);
-    cosk::parallel_for(Eigen::Index{0}, n, [&](Eigen::Index r) {
-      double best = -std::numeric_limits<double>::infinity();
-      int arg = current(r);
-      for (int c = 0; c < clusters; ++c) {
-        const Eigen::VectorXd d = (features.row(r) - mean.row(c)).transpose();
-        const Eigen::VectorXd z = factor[static_cast<size_t>(c)].matrixL().solve(d);
-        const double ll = constant(c) - 0.5 * z.squaredNorm();
-        if (ll > best) {
-          best = ll;
-          arg = c;
+    cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, n), [&](const tbb::blocked_range<Eigen::Index>& range) {
+      std::vector<double> z(static_cast<size_t>(p));
+      for (Eigen::Index r = range.begin(); r < range.end(); ++r) {
+        double best = -std::numeric_limits<double>::infinity();
+        int arg = current(r);
+        for (int c = 0; c < clusters; ++c) {
+          const Eigen::MatrixXd& L = lower[static_cast<size_t>(c)];
+          double norm2 = 0.0;
+          for (Eigen::Index i = 0; i < p; ++i) {  // forward substitution L z = x - mean
+            double v = features(r, i) - mean(c, i);
+            for (Eigen::Index j = 0; j < i; ++j) v -= L(i, j) * z[static_cast<size_t>(j)];
+            z[static_cast<size_t>(i)] = v / L(i, i);
+            norm2 += z[static_cast<size_t>(i)] * z[static_cast<size_t>(i)];
+          }
+          const double ll = constant(c) - 0.5 * norm2;
+          if (ll > best) {
+            best = ll;
+            arg = c;
+          }
         }
+        next(r) = arg;
       }
-      next(r) = arg;
     });
     if (next == current) break;
     std::vector<Eigen::Index> next_count(static_cast<size_t>(clusters), 0);
