@@ -427,6 +427,8 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.neighbours = k;
     });
   v.emplace_back("refine=off", [](P& p) { p.cluster.refine = false; });
+  for (int k : {0, 8})
+    v.emplace_back("refine starts=" + std::to_string(k), [k](P& p) { p.cluster.refine_starts = k; });
   v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });
   for (int k = 0; k < descriptor_count; ++k)
     v.emplace_back(std::string("without ") + descriptor_names[k],

@@ -134,7 +134,7 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Regression guard for the whole pipeline on real data: measured 0.697 (one label 0.586).
+// Regression guard for the whole pipeline on real data: measured 0.803 (one label 0.586).
 TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");

@@ -45,6 +45,15 @@ TEST(RefineClusters, SeparatesElongatedCloudsThatKMeansCutsAcross) {
   EXPECT_GT(agreement(refined, truth), 0.98);
 }
 
+// The objective that chooses among starts prefers the partition into the two clouds.
+TEST(RefineClusters, LikelihoodPrefersTheCloudsToTheCut) {
+  Eigen::VectorXi truth;
+  const Eigen::MatrixXd x = parallel_clouds(200, truth);
+  const KMeansResult km = kmeans(x, {.clusters = 2, .restarts = 10, .seed = 1});
+  EXPECT_GT(classification_log_likelihood(x, truth, 2), classification_log_likelihood(x, km.labels, 2));
+  EXPECT_THROW(classification_log_likelihood(x, truth.head(5), 2), InvalidInput);
+}
+
 TEST(RefineClusters, KeepsAGoodPartitionAndNumbersClustersByFirstRow) {
   Eigen::VectorXi truth;
   const Eigen::MatrixXd x = parallel_clouds(100, truth);

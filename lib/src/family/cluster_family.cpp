@@ -173,7 +173,18 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     std::vector<Eigen::Index> in_use;
     for (int k = 0; k < descriptor_count; ++k)
       if (params.use_descriptor[static_cast<size_t>(k)]) in_use.push_back(k);
-    km.labels = refine_clusters(means(Eigen::all, in_use), km.labels, C, params.refinement);
+    const Eigen::MatrixXd features = means(Eigen::all, in_use);
+    km.labels = refine_clusters(features, km.labels, C, params.refinement);
+    double best = classification_log_likelihood(features, km.labels, C, params.refinement.regularisation);
+    for (int s = 0; s < params.refine_starts; ++s) {
+      const KMeansResult start = kmeans(features, {.clusters = C, .restarts = 1, .seed = params.seed + 1 + static_cast<std::uint64_t>(s)});
+      const Eigen::VectorXi labels = refine_clusters(features, start.labels, C, params.refinement);
+      const double ll = classification_log_likelihood(features, labels, C, params.refinement.regularisation);
+      if (ll > best) {
+        best = ll;
+        km.labels = labels;
+      }
+    }
   }
 
   out.alpha = embedding.alpha;

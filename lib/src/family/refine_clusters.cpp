@@ -122,4 +122,32 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
   return renumber_by_first_row(current, clusters);
 }
 
+double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
+                                     int clusters, double regularisation) {
+  if (labels.size() != features.rows() || clusters < 1 || !(regularisation > 0))
+    throw InvalidInput("classification_log_likelihood: labels and rows differ, clusters < 1 or "
+                       "regularisation <= 0");
+  const Eigen::Index n = features.rows();
+  double total = 0.0;
+  for (int c = 0; c < clusters; ++c) {
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index r = 0; r < n; ++r)
+      if (labels(r) == c) rows.push_back(r);
+    if (rows.empty()) continue;
+    const Eigen::MatrixXd x = features(rows, Eigen::all);
+    const Eigen::RowVectorXd mean = x.colwise().mean();
+    const Eigen::MatrixXd d = x.rowwise() - mean;
+    Eigen::MatrixXd S = d.transpose() * d / static_cast<double>(rows.size());
+    S.diagonal().array() += regularisation;
+    const Eigen::LLT<Eigen::MatrixXd> llt(S);
+    const Eigen::MatrixXd L = llt.matrixL();
+    const double logdet = 2.0 * L.diagonal().array().log().sum();
+    const Eigen::MatrixXd z = L.triangularView<Eigen::Lower>().solve(d.transpose());
+    total += static_cast<double>(rows.size()) *
+                 (std::log(static_cast<double>(rows.size()) / static_cast<double>(n)) - 0.5 * logdet) -
+             0.5 * z.squaredNorm();
+  }
+  return total;
+}
+
 }  // namespace cosk

@@ -45,6 +45,10 @@ struct ClusterParams {
   /// in use (not in the paper; see `refine_clusters` for why and bench/ACCURACY.md for the gain).
   bool refine = true;
   RefineClustersParams refinement{};  ///< its iterations and covariance regularisation
+  /// Further starts of the refinement: k-means (seeds seed+1, seed+2, ...) on the refinement's
+  /// features; the refined partition of highest classification log-likelihood (the refinement's
+  /// own objective) wins, the spectral one included (bench/ACCURACY.md: Plier 69.7 -> 80.3 %).
+  int refine_starts = 4;
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):

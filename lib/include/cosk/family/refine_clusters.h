@@ -43,4 +43,12 @@ Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, in
 Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
                                 int clusters, const RefineClustersParams& params = {});
 
+/// The classification log-likelihood that `refine_clusters` increases (up to a constant): sum
+/// over rows of the log density of the row's own cluster (full-covariance Gaussian fitted to the
+/// cluster + `regularisation` I, prior = its share of the rows); empty clusters add nothing.
+/// Used to choose among refinements from several starts.
+/// \throws InvalidInput on mismatched sizes, clusters < 1 or regularisation <= 0
+double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
+                                     int clusters, double regularisation = 1e-3);
+
 }  // namespace cosk
