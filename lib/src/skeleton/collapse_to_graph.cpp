@@ -297,6 +297,18 @@ class Collapser {
   /// True when i and j share a neighbour k joined to both by face-less edges: merging i into j
   /// would then close the loop i-j-k of finished skeleton edges and lose a cycle.
   bool closes_skeleton_cycle(int i, int j) const {
+    bool closes = false;
+    for_each_common_neighbour(i, j, [&](int k) {
+      closes = !has_face(i, k) && !has_face(j, k);
+      return closes;  // stop at the first one
+    });
+    return closes;
+  }
+
+  /// Calls `visit(k)` for every common neighbour k of i and j in ascending order, until it
+  /// returns true (the neighbour lists are sorted: one merge-like walk).
+  template <class Visit>
+  void for_each_common_neighbour(int i, int j, Visit&& visit) const {
     const auto& a = adj_[i];
     const auto& b = adj_[j];
     size_t p = 0, q = 0;
@@ -304,12 +316,10 @@ class Collapser {
       if (a[p] < b[q]) ++p;
       else if (b[q] < a[p]) ++q;
       else {
-        const int k = a[p];
-        if (!has_face(i, k) && !has_face(j, k)) return true;
+        if (visit(a[p])) return;
         ++p, ++q;
       }
     }
-    return false;
   }
 
   /// The genus of the input when it is a closed surface (every edge in exactly two faces), else -1.
@@ -342,22 +352,14 @@ class Collapser {
   /// (pinches off a part of the surface) loses nothing.
   int handle_loops_killed(int i, int j) {
     if (genus_ == 0) return 0;  // the first homology is 0 and cannot grow: nothing to lose
-    std::vector<int>& ks = loop_tips_;
+    std::vector<int>& ks = loop_tips_;  // tips k of the loops i-j-k without a face ijk
     ks.clear();
-    const auto& a = adj_[i];
-    const auto& b = adj_[j];
-    size_t p = 0, q = 0;
-    while (p < a.size() && q < b.size()) {
-      if (a[p] < b[q]) ++p;
-      else if (b[q] < a[p]) ++q;
-      else {
-        const int k = a[p];
-        bool face_ijk = false;
-        for (int f : vfaces_[i]) face_ijk = face_ijk || (contains(faces_[f], j) && contains(faces_[f], k));
-        if (!face_ijk) ks.push_back(k);
-        ++p, ++q;
-      }
-    }
+    for_each_common_neighbour(i, j, [&](int k) {
+      bool face_ijk = false;
+      for (int f : vfaces_[i]) face_ijk = face_ijk || (contains(faces_[f], j) && contains(faces_[f], k));
+      if (!face_ijk) ks.push_back(k);
+      return false;
+    });
     const int loops = static_cast<int>(ks.size());
     if (loops == 0) return 0;
     // Each loop alone first: if all bound, so do their sums (boundaries form a subspace).
