@@ -427,6 +427,7 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.neighbours = k;
     });
   v.emplace_back("refine=off", [](P& p) { p.cluster.refine = false; });
+  v.emplace_back("mixture=off", [](P& p) { p.cluster.refinement.mixture_iterations = 0; });
   for (int k : {0, 8})
     v.emplace_back("refine starts=" + std::to_string(k), [k](P& p) { p.cluster.refine_starts = k; });
   v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });
@@ -531,9 +532,11 @@ int main(int argc, char** argv) {
           for (Shape& sh : changed.shapes)
             sh.descriptors.values.col(static_cast<int>(which)) =
                 compute_descriptor(sh.mesh, which, q.descriptors);
+          if (diagnostics) diagnose(changed, q);
           print_row(fam.name, variant, changed, evaluate(changed, q));
           continue;
         }
+        if (diagnostics) diagnose(fam, q);
         print_row(fam.name, variant, fam, evaluate(fam, q));
       }
     } catch (const std::exception& e) {

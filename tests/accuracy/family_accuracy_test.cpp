@@ -134,7 +134,7 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Regression guard for the whole pipeline on real data: measured 0.803 (one label 0.586).
+// Regression guard for the whole pipeline on real data: measured 0.812 (one label 0.586).
 TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
@@ -155,9 +155,9 @@ TEST(FamilyAccuracy, PlierWithWholeBranchContextReachesPaperAccuracy) {
   EXPECT_GE(run_and_score(data->files, data->truth, 3, branch).accuracy, 0.809);
 }
 
-// Goal of issue 6 with the paper's per-edge histograms (paper Table 1: 80.9 %), not met yet
-// (0.700 on the 20 shapes).
-TEST(FamilyAccuracy, DISABLED_PlierReachesPaperAccuracy) {
+// Goal of issue 6 with the paper's per-edge histograms and the defaults (paper Table 1: 80.9 %):
+// measured 0.812 on the 20 shapes (classification EM from 5 starts, then mixture EM).
+TEST(FamilyAccuracy, PlierReachesPaperAccuracy) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
   EXPECT_GE(run_and_score(data->files, data->truth, 3).accuracy, 0.809);

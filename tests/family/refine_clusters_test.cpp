@@ -114,3 +114,89 @@ TEST(RefineClusters, RejectsBadInput) {
   bad(3, 1) = std::nan("");
   EXPECT_THROW(refine_clusters(bad, labels, 2), InvalidInput);
 }
+
+namespace {
+
+/// Two overlapping Gaussian clouds in the plane: 600 points around (0, 0) with sd 1 and 150
+/// around (1.5, 0) with sd 0.5. `bayes` is each point's most probable cloud under the true
+/// parameters (the best any classifier can do).
+Eigen::MatrixXd overlapping_clouds(Eigen::VectorXi& bayes) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const int big = 600, small = 150;
+  Eigen::MatrixXd x(big + small, 2);
+  for (int i = 0; i < big; ++i) x.row(i) << unit(rng), unit(rng);
+  for (int i = 0; i < small; ++i) x.row(big + i) << 1.5 + 0.5 * unit(rng), 0.5 * unit(rng);
+  bayes.resize(x.rows());
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    const double a = std::log(0.8) - 0.5 * x.row(i).squaredNorm();
+    const double b = std::log(0.2) - 2.0 * std::log(0.5) -
+                     0.5 * (x.row(i) - Eigen::RowVector2d(1.5, 0.0)).squaredNorm() / 0.25;
+    bayes(i) = b > a ? 1 : 0;
+  }
+  return x;
+}
+
+}  // namespace
+
+// Classification EM fits each Gaussian to a hard partition: the small cloud's share of the
+// overlap is cut off, its covariance shrinks and the boundary moves toward it. Mixture EM from
+// that partition recovers the Bayes classifier of the true clouds.
+TEST(MixtureEm, RemovesTheBiasOfClassificationEmOnOverlappingClouds) {
+  Eigen::VectorXi bayes;
+  const Eigen::MatrixXd x = overlapping_clouds(bayes);
+  const KMeansResult km = kmeans(x, {.clusters = 2, .restarts = 4, .seed = 1});
+  const Eigen::VectorXi cem = refine_clusters(x, km.labels, 2);
+  const MixtureFit em = mixture_em(x, cem, 2);
+  const double cem_agreement = agreement(cem, bayes), em_agreement = agreement(em.labels, bayes);
+  EXPECT_GT(em_agreement, 0.95);
+  EXPECT_GT(em_agreement, cem_agreement + 0.1) << "classification EM " << cem_agreement;
+  EXPECT_GT(em.iterations, 1);
+}
+
+// EM never lowers the likelihood of the mixture fitted to its start; with no iterations it
+// returns the start partition and that mixture's likelihood.
+TEST(MixtureEm, RaisesTheLikelihoodOfTheStartMixture) {
+  Eigen::VectorXi bayes;
+  const Eigen::MatrixXd x = overlapping_clouds(bayes);
+  const KMeansResult km = kmeans(x, {.clusters = 2, .restarts = 4, .seed = 1});
+  const MixtureFit start = mixture_em(x, km.labels, 2, {.mixture_iterations = 0});
+  const MixtureFit em = mixture_em(x, km.labels, 2);
+  EXPECT_EQ(start.iterations, 0);
+  EXPECT_EQ(agreement(start.labels, km.labels), 1.0);
+  EXPECT_TRUE(std::isfinite(start.log_likelihood));
+  EXPECT_GT(em.log_likelihood, start.log_likelihood);
+}
+
+TEST(MixtureEm, NeverEmptiesAClusterAndIsThreadCountIndependent) {
+  Eigen::MatrixXd x(60, 2);
+  Eigen::VectorXi labels = Eigen::VectorXi::Zero(60);
+  for (int i = 0; i < 60; ++i) x.row(i) << std::cos(i * 0.1), std::sin(i * 0.1);
+  labels(10) = labels(30) = labels(50) = 1;
+  const MixtureFit fit = mixture_em(x, labels, 2);
+  EXPECT_GE((fit.labels.array() == 1).count(), 3);
+  EXPECT_GE((fit.labels.array() == 0).count(), 3);
+
+  Eigen::VectorXi bayes;
+  const Eigen::MatrixXd y = overlapping_clouds(bayes);
+  MixtureFit one, two;
+  {
+    oneapi::tbb::global_control c(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+    one = mixture_em(y, bayes, 2);
+  }
+  {
+    oneapi::tbb::global_control c(oneapi::tbb::global_control::max_allowed_parallelism, 2);
+    two = mixture_em(y, bayes, 2);
+  }
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(one.log_likelihood, two.log_likelihood);
+}
+
+TEST(MixtureEm, RejectsBadInput) {
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(10, 2);
+  const Eigen::VectorXi labels = Eigen::VectorXi::Zero(10);
+  EXPECT_THROW(mixture_em(x, Eigen::VectorXi::Zero(9), 2), InvalidInput);
+  EXPECT_THROW(mixture_em(x, Eigen::VectorXi::Constant(10, 2), 2), InvalidInput);
+  EXPECT_THROW(mixture_em(x, labels, 2, {.mixture_iterations = -1}), InvalidInput);
+  EXPECT_THROW(mixture_em(x, labels, 2, {.mixture_tolerance = std::nan("")}), InvalidInput);
+}

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace cosk {
 namespace {
@@ -174,15 +175,23 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     for (int k = 0; k < descriptor_count; ++k)
       if (params.use_descriptor[static_cast<size_t>(k)]) in_use.push_back(k);
     const Eigen::MatrixXd features = means(Eigen::all, in_use);
-    km.labels = refine_clusters(features, km.labels, C, params.refinement);
-    double best = classification_log_likelihood(features, km.labels, C, params.refinement.regularisation);
+    // Classification EM, then (by default) mixture EM; the start whose result scores highest
+    // on the last stage's own objective wins.
+    const auto refine_from = [&](const Eigen::VectorXi& start) -> std::pair<Eigen::VectorXi, double> {
+      Eigen::VectorXi labels = refine_clusters(features, start, C, params.refinement);
+      if (params.refinement.mixture_iterations == 0)
+        return {labels, classification_log_likelihood(features, labels, C, params.refinement.regularisation)};
+      MixtureFit mixture = mixture_em(features, labels, C, params.refinement);
+      return {std::move(mixture.labels), mixture.log_likelihood};
+    };
+    auto [labels, best] = refine_from(km.labels);
+    km.labels = std::move(labels);
     for (int s = 0; s < params.refine_starts; ++s) {
       const KMeansResult start = kmeans(features, {.clusters = C, .restarts = 1, .seed = params.seed + 1 + static_cast<std::uint64_t>(s)});
-      const Eigen::VectorXi labels = refine_clusters(features, start.labels, C, params.refinement);
-      const double ll = classification_log_likelihood(features, labels, C, params.refinement.regularisation);
+      auto [candidate, ll] = refine_from(start.labels);
       if (ll > best) {
         best = ll;
-        km.labels = labels;
+        km.labels = std::move(candidate);
       }
     }
   }

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,77 @@ Eigen::VectorXi renumber_by_first_row(const Eigen::VectorXi& labels, int cluster
     int& m = map[static_cast<size_t>(labels(r))];
     if (m < 0) m = next++;
     out(r) = m;
+  }
+  return out;
+}
+
+/// The argument checks shared by `refine_clusters` and `mixture_em`.
+void check_refine_inputs(const char* who, const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
+                         int clusters, const RefineClustersParams& params) {
+  const std::string name(who);
+  const Eigen::Index n = features.rows();
+  if (clusters < 1) throw InvalidInput(name + ": clusters must be >= 1");
+  if (labels.size() != n)
+    throw InvalidInput(name + ": " + std::to_string(labels.size()) + " labels for " +
+                       std::to_string(n) + " rows");
+  if (n > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= clusters))
+    throw InvalidInput(name + ": a label is outside [0, " + std::to_string(clusters) + ")");
+  if (!features.allFinite()) throw InvalidInput(name + ": non-finite features");
+  if (params.max_iterations < 0 || !(params.regularisation > 0) ||
+      !std::isfinite(params.regularisation) || params.mixture_iterations < 0 ||
+      !(params.mixture_tolerance >= 0))
+    throw InvalidInput(name + ": iterations must be >= 0, regularisation > 0 and tolerance >= 0");
+}
+
+/// A Gaussian component: mean, Cholesky factor L of its covariance, log weight - log det / 2.
+struct Component {
+  Eigen::RowVectorXd mean;
+  Eigen::MatrixXd lower;
+  double constant = 0.0;
+};
+
+/// log(weight * density) of row r up to -p/2 log(2 pi): constant - |L^-1 (x - mean)|^2 / 2.
+double log_weighted_density(const Component& c, const Eigen::MatrixXd& features, Eigen::Index r,
+                            std::vector<double>& z) {
+  const Eigen::Index p = features.cols();
+  double norm2 = 0.0;
+  for (Eigen::Index i = 0; i < p; ++i) {  // forward substitution L z = x - mean
+    double v = features(r, i) - c.mean(i);
+    for (Eigen::Index j = 0; j < i; ++j) v -= c.lower(i, j) * z[static_cast<size_t>(j)];
+    z[static_cast<size_t>(i)] = v / c.lower(i, i);
+    norm2 += z[static_cast<size_t>(i)] * z[static_cast<size_t>(i)];
+  }
+  return c.constant - 0.5 * norm2;
+}
+
+/// Components fitted to responsibilities `R` (#rows x clusters; sums in row order), or nothing
+/// when a component's weight is below `min_weight` rows.
+std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& features,
+                                                     const Eigen::MatrixXd& R, double regularisation,
+                                                     double min_weight) {
+  const Eigen::Index n = features.rows(), p = features.cols();
+  std::vector<Component> out(static_cast<size_t>(R.cols()));
+  for (Eigen::Index c = 0; c < R.cols(); ++c) {
+    double w = 0.0;
+    Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(p);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      w += R(r, c);
+      mean += R(r, c) * features.row(r);
+    }
+    if (!(w >= min_weight)) return std::nullopt;
+    mean /= w;
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(p, p);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      if (R(r, c) == 0.0) continue;
+      const Eigen::RowVectorXd d = features.row(r) - mean;
+      S.noalias() += R(r, c) * (d.transpose() * d);
+    }
+    S /= w;
+    S.diagonal().array() += regularisation;
+    Component& k = out[static_cast<size_t>(c)];
+    k.mean = std::move(mean);
+    k.lower = Eigen::LLT<Eigen::MatrixXd>(S).matrixL();
+    k.constant = std::log(w / static_cast<double>(n)) - k.lower.diagonal().array().log().sum();
   }
   return out;
 }
@@ -50,43 +122,17 @@ Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, in
 Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
                                 int clusters, const RefineClustersParams& params) {
   const Eigen::Index n = features.rows(), p = features.cols();
-  if (clusters < 1) throw InvalidInput("refine_clusters: clusters must be >= 1");
-  if (labels.size() != n)
-    throw InvalidInput("refine_clusters: " + std::to_string(labels.size()) + " labels for " +
-                       std::to_string(n) + " rows");
-  if (n > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= clusters))
-    throw InvalidInput("refine_clusters: a label is outside [0, " + std::to_string(clusters) + ")");
-  if (!features.allFinite()) throw InvalidInput("refine_clusters: non-finite features");
-  if (params.max_iterations < 0 || !(params.regularisation > 0) ||
-      !std::isfinite(params.regularisation))
-    throw InvalidInput("refine_clusters: max_iterations must be >= 0 and regularisation > 0");
+  check_refine_inputs("refine_clusters", features, labels, clusters, params);
 
   Eigen::VectorXi current = labels;
   for (int it = 0; it < params.max_iterations; ++it) {
     // Fit: mean, covariance and prior of every cluster (sums in row order).
-    std::vector<Eigen::Index> count(static_cast<size_t>(clusters), 0);
-    for (Eigen::Index r = 0; r < n; ++r) ++count[static_cast<size_t>(current(r))];
-    for (Eigen::Index c : count)
-      if (c < p + 1) return renumber_by_first_row(current, clusters);
-    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(clusters, p);
-    for (Eigen::Index r = 0; r < n; ++r) mean.row(current(r)) += features.row(r);
-    for (int c = 0; c < clusters; ++c) mean.row(c) /= static_cast<double>(count[static_cast<size_t>(c)]);
-    std::vector<Eigen::MatrixXd> cov(static_cast<size_t>(clusters), Eigen::MatrixXd::Zero(p, p));
-    for (Eigen::Index r = 0; r < n; ++r) {
-      const Eigen::RowVectorXd d = features.row(r) - mean.row(current(r));
-      cov[static_cast<size_t>(current(r))] += d.transpose() * d;
-    }
-    std::vector<Eigen::MatrixXd> lower(static_cast<size_t>(clusters));  // Cholesky factors L
-    Eigen::VectorXd constant(clusters);  // log prior - log det / 2
-    for (int c = 0; c < clusters; ++c) {
-      Eigen::MatrixXd& S = cov[static_cast<size_t>(c)];
-      S /= static_cast<double>(count[static_cast<size_t>(c)]);
-      S.diagonal().array() += params.regularisation;
-      lower[static_cast<size_t>(c)] = Eigen::LLT<Eigen::MatrixXd>(S).matrixL();
-      constant(c) = std::log(static_cast<double>(count[static_cast<size_t>(c)]) / static_cast<double>(n)) -
-                    lower[static_cast<size_t>(c)].diagonal().array().log().sum();
-    }
-    // Assign: every row to its most likely cluster (-|L^-1 (x - mean)|^2 / 2 + constant).
+    Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, clusters);
+    for (Eigen::Index r = 0; r < n; ++r) one_hot(r, current(r)) = 1.0;
+    const auto components =
+        fit_components(features, one_hot, params.regularisation, static_cast<double>(p + 1));
+    if (!components) return renumber_by_first_row(current, clusters);
+    // Assign: every row to its most likely cluster.
     Eigen::VectorXi next(n);
     cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, n), [&](const tbb::blocked_range<Eigen::Index>& range) {
       std::vector<double> z(static_cast<size_t>(p));
@@ -94,15 +140,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
         double best = -std::numeric_limits<double>::infinity();
         int arg = current(r);
         for (int c = 0; c < clusters; ++c) {
-          const Eigen::MatrixXd& L = lower[static_cast<size_t>(c)];
-          double norm2 = 0.0;
-          for (Eigen::Index i = 0; i < p; ++i) {  // forward substitution L z = x - mean
-            double v = features(r, i) - mean(c, i);
-            for (Eigen::Index j = 0; j < i; ++j) v -= L(i, j) * z[static_cast<size_t>(j)];
-            z[static_cast<size_t>(i)] = v / L(i, i);
-            norm2 += z[static_cast<size_t>(i)] * z[static_cast<size_t>(i)];
-          }
-          const double ll = constant(c) - 0.5 * norm2;
+          const double ll = log_weighted_density((*components)[static_cast<size_t>(c)], features, r, z);
           if (ll > best) {
             best = ll;
             arg = c;
@@ -120,6 +158,60 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
     current = std::move(next);
   }
   return renumber_by_first_row(current, clusters);
+}
+
+MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels, int clusters,
+                      const RefineClustersParams& params) {
+  check_refine_inputs("mixture_em", features, labels, clusters, params);
+  const Eigen::Index n = features.rows(), p = features.cols();
+  const double min_weight = static_cast<double>(p + 1);
+  const double log_2pi_term = 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
+
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
+  for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
+  MixtureFit fit{.labels = renumber_by_first_row(labels, clusters),
+                 .log_likelihood = -std::numeric_limits<double>::infinity()};
+  Eigen::VectorXd row_ll(n);
+  double previous = -std::numeric_limits<double>::infinity();
+  for (int it = 0; it < std::max(1, params.mixture_iterations); ++it) {
+    const auto components = fit_components(features, R, params.regularisation, min_weight);
+    if (!components) break;  // a component is fading away: keep the last valid mixture
+    Eigen::MatrixXd next(n, clusters);
+    cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, n), [&](const tbb::blocked_range<Eigen::Index>& range) {
+      std::vector<double> z(static_cast<size_t>(p));
+      Eigen::VectorXd ll(clusters);
+      for (Eigen::Index r = range.begin(); r < range.end(); ++r) {
+        for (int c = 0; c < clusters; ++c)
+          ll(c) = log_weighted_density((*components)[static_cast<size_t>(c)], features, r, z);
+        const double top = ll.maxCoeff();
+        const double lse = top + std::log((ll.array() - top).exp().sum());
+        next.row(r) = (ll.array() - lse).exp().transpose();
+        row_ll(r) = lse - log_2pi_term;
+      }
+    });
+    const double total = row_ll.sum();  // Eigen's sum: fixed order for a given n
+    if (it == 0) fit.log_likelihood = total;  // the mixture fitted to the start partition
+    if (params.mixture_iterations == 0) break;
+    R = std::move(next);
+    fit.iterations = it + 1;
+    fit.log_likelihood = total;
+    if ((total - previous) / static_cast<double>(std::max<Eigen::Index>(n, 1)) < params.mixture_tolerance) break;
+    previous = total;
+  }
+  if (fit.iterations == 0) return fit;
+
+  Eigen::VectorXi map(n);
+  std::vector<Eigen::Index> count(static_cast<size_t>(clusters), 0);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    Eigen::Index arg = 0;
+    R.row(r).maxCoeff(&arg);  // first maximum: ties go to the lower index
+    map(r) = static_cast<int>(arg);
+    ++count[static_cast<size_t>(arg)];
+  }
+  for (Eigen::Index c : count)
+    if (c < p + 1) return fit;  // a cluster would vanish: keep the start partition
+  fit.labels = renumber_by_first_row(map, clusters);
+  return fit;
 }
 
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,

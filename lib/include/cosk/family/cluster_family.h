@@ -41,13 +41,16 @@ struct ClusterParams {
   /// descriptors whose affinity takes part (SDF, CF, SC, AGD, GB); a left-out W_k is zero and
   /// AASC gives it no weight (for ablations); at least one must be on
   std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};
-  /// Refine the k-means partition by `refine_clusters` on the per-edge means of the descriptors
-  /// in use (not in the paper; see `refine_clusters` for why and bench/ACCURACY.md for the gain).
+  /// Refine the k-means partition by `refine_clusters` (classification EM), then `mixture_em`,
+  /// on the per-edge means of the descriptors in use (not in the paper; see `refine_clusters`
+  /// and `mixture_em` for why and bench/ACCURACY.md for the gain).
   bool refine = true;
-  RefineClustersParams refinement{};  ///< its iterations and covariance regularisation
+  /// Iterations, covariance regularisation, mixture-EM iterations (0: classification EM only)
+  RefineClustersParams refinement{};
   /// Further starts of the refinement: k-means (seeds seed+1, seed+2, ...) on the refinement's
-  /// features; the refined partition of highest classification log-likelihood (the refinement's
-  /// own objective) wins, the spectral one included (bench/ACCURACY.md: Plier 69.7 -> 80.3 %).
+  /// features; the refined partition of highest log-likelihood under the last stage's own
+  /// objective (mixture, or classification when mixture EM is off) wins, the spectral one
+  /// included (bench/ACCURACY.md: Plier 69.7 -> 80.3 % with 4 starts, 81.2 % with mixture EM).
   int refine_starts = 4;
 };
 

@@ -11,6 +11,11 @@ namespace cosk {
 struct RefineClustersParams {
   int max_iterations = 50;       ///< classification-EM iterations at most, count
   double regularisation = 1e-3;  ///< added to each covariance diagonal (features in [0, 1])
+  /// Iterations of (soft) mixture EM after the classification EM, at most (`mixture_em`);
+  /// 0 keeps the classification-EM partition.
+  int mixture_iterations = 200;
+  /// Mixture EM stops when the mean log-likelihood per row gains less than this.
+  double mixture_tolerance = 1e-6;
 };
 
 /// Per-edge mean value of each descriptor: `rows` holds one edge per row, `descriptors` blocks
@@ -42,6 +47,30 @@ Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, in
 ///         clusters < 1 or bad params
 Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
                                 int clusters, const RefineClustersParams& params = {});
+
+/// A Gaussian mixture fitted by EM and the partition it gives.
+struct MixtureFit {
+  Eigen::VectorXi labels;       ///< every row's most probable component (renumbered by first row)
+  double log_likelihood = 0.0;  ///< mixture log-likelihood of the rows, sum over rows
+  int iterations = 0;           ///< EM iterations run
+};
+
+/// Gaussian-mixture EM (Dempster, Laird & Rubin 1977) started from a partition: components
+/// (full covariance + `regularisation` I, weight = share) are fitted to `labels`, then E and M
+/// steps alternate until the mean log-likelihood per row gains less than `mixture_tolerance` or
+/// `mixture_iterations`; every row then takes its most probable component (ties: lower index).
+///
+/// Why after `refine_clusters`: classification EM fits each Gaussian to a hard partition, which
+/// biases overlapping components (their tails are cut off, so covariances shrink and
+/// boundaries move toward the smaller cluster; Celeux & Govaert 1993). Mixture EM removes that
+/// bias. Measured (bench/ACCURACY.md): Plier and the synthetic quadrupeds gain, no family loses.
+///
+/// If the fitted mixture would leave a component with fewer most-probable rows than the feature
+/// dimension + 1, the start partition is returned unchanged (with its mixture log-likelihood), so
+/// no cluster vanishes. Deterministic: sums in row order, independent of the thread count.
+/// \throws InvalidInput like `refine_clusters`
+MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels, int clusters,
+                      const RefineClustersParams& params = {});
 
 /// The classification log-likelihood that `refine_clusters` increases (up to a constant): sum
 /// over rows of the log density of the row's own cluster (full-covariance Gaussian fitted to the
