@@ -49,7 +49,10 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                                         : "lowest_along_axis"},
                         {"gb_axis", {params.descriptors.gb.axis.x(), params.descriptors.gb.axis.y(),
                                      params.descriptors.gb.axis.z()}},
-                        {"refine_clusters", params.cluster.refine}};
+                        {"refine_clusters", params.cluster.refine},
+                        {"refine_starts", params.cluster.refine ? params.cluster.refine_starts : 0},
+                        {"mixture_em", params.cluster.refine &&
+                                           params.cluster.refinement.mixture_iterations > 0}};
   json["parts"] = result.clustering.parts;
   json["parts_suggested"] = result.clustering.parts_suggested;
   json["aasc_iterations"] = result.clustering.iterations;
