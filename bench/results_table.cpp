@@ -428,6 +428,7 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
     });
   v.emplace_back("refine=off", [](P& p) { p.cluster.refine = false; });
   v.emplace_back("mixture=off", [](P& p) { p.cluster.refinement.mixture_iterations = 0; });
+  v.emplace_back("features=means", [](P& p) { p.cluster.refine_features = RefineFeatures::means; });
   for (int k : {0, 8})
     v.emplace_back("refine starts=" + std::to_string(k), [k](P& p) { p.cluster.refine_starts = k; });
   v.emplace_back("alpha=uniform", [](P& p) { p.cluster.max_iterations = 1; });

@@ -200,3 +200,32 @@ TEST(MixtureEm, RejectsBadInput) {
   EXPECT_THROW(mixture_em(x, labels, 2, {.mixture_iterations = -1}), InvalidInput);
   EXPECT_THROW(mixture_em(x, labels, 2, {.mixture_tolerance = std::nan("")}), InvalidInput);
 }
+
+TEST(RefineClusters, HistogramQuantilesInterpolateInsideTheBin) {
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(2, 2 * 4);
+  rows(0, 1) = 1.0;                 // descriptor 0: all mass in bin 1 = [0.25, 0.5)
+  rows(0, 4 + 0) = rows(0, 4 + 3) = 2.0;  // descriptor 1: half in bin 0, half in bin 3 (unnormalised)
+  const Eigen::MatrixXd q = histogram_quantiles(rows, 2, 4, {0.25, 0.5, 0.75});
+  ASSERT_EQ(q.cols(), 6);
+  EXPECT_DOUBLE_EQ(q(0, 0), 0.3125);  // a quarter of the way through bin 1
+  EXPECT_DOUBLE_EQ(q(0, 1), 0.375);
+  EXPECT_DOUBLE_EQ(q(0, 2), 0.4375);
+  EXPECT_DOUBLE_EQ(q(0, 3), 0.125);   // the middle of bin 0
+  EXPECT_DOUBLE_EQ(q(0, 4), 0.25);    // the end of bin 0: the median of a split histogram
+  EXPECT_DOUBLE_EQ(q(0, 5), 0.875);   // the middle of bin 3
+  EXPECT_EQ(q.row(1), Eigen::RowVectorXd::Zero(6)) << "an empty row gives 0";
+  EXPECT_THROW(histogram_quantiles(rows, 3, 4, {0.5}), InvalidInput);
+  EXPECT_THROW(histogram_quantiles(rows, 2, 4, {1.5}), InvalidInput);
+}
+
+// Quartiles tell apart edges whose faces have the same mean but a different spread (a limb
+// edge near the torso holds thin and thick faces; a mid-torso edge medium ones).
+TEST(RefineClusters, QuartilesSeparateSameMeanDifferentSpread) {
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(2, 10);
+  rows(0, 4) = rows(0, 5) = 1.0;  // concentrated around 0.5
+  rows(1, 0) = rows(1, 9) = 1.0;  // split between 0.05 and 0.95
+  const Eigen::MatrixXd m = histogram_means(rows, 1, 10), q = histogram_quantiles(rows, 1, 10, {0.25, 0.75});
+  EXPECT_NEAR(m(0, 0), m(1, 0), 1e-12);
+  EXPECT_GT(q(0, 0) - q(1, 0), 0.3);
+  EXPECT_GT(q(1, 1) - q(0, 1), 0.3);
+}

@@ -170,11 +170,16 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     km.labels = merge_clusters(A, embedding.alpha, km.labels, over, C, params.linkage);
   }
   if (params.refine) {
-    const Eigen::MatrixXd means = histogram_means(rows, descriptor_count, bins);
-    std::vector<Eigen::Index> in_use;
+    const std::vector<double> quartiles{0.25, 0.5, 0.75};
+    const bool spread = params.refine_features == RefineFeatures::quartiles;
+    const Eigen::Index per = spread ? static_cast<Eigen::Index>(quartiles.size()) : 1;
+    const Eigen::MatrixXd all = spread ? histogram_quantiles(rows, descriptor_count, bins, quartiles)
+                                       : histogram_means(rows, descriptor_count, bins);
+    std::vector<Eigen::Index> in_use;  // the columns of the descriptors in use
     for (int k = 0; k < descriptor_count; ++k)
-      if (params.use_descriptor[static_cast<size_t>(k)]) in_use.push_back(k);
-    const Eigen::MatrixXd features = means(Eigen::all, in_use);
+      if (params.use_descriptor[static_cast<size_t>(k)])
+        for (Eigen::Index j = 0; j < per; ++j) in_use.push_back(k * per + j);
+    const Eigen::MatrixXd features = all(Eigen::all, in_use);
     // Classification EM, then (by default) mixture EM; the start whose result scores highest
     // on the last stage's own objective wins.
     const auto refine_from = [&](const Eigen::VectorXi& start) -> std::pair<Eigen::VectorXi, double> {

@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <tbb/blocked_range.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -117,6 +118,36 @@ Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, in
       means(r, k) = mass > 0 ? sum / mass : 0.0;
     }
   return means;
+}
+
+Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors, int bins,
+                                    const std::vector<double>& probabilities) {
+  if (bins < 1 || descriptors < 1 || rows.cols() != static_cast<Eigen::Index>(descriptors) * bins)
+    throw InvalidInput("histogram_quantiles: " + std::to_string(rows.cols()) + " columns, expected " +
+                       std::to_string(descriptors) + " x " + std::to_string(bins) + " bins");
+  for (double q : probabilities)
+    if (!(q >= 0.0 && q <= 1.0))
+      throw InvalidInput("histogram_quantiles: probability " + std::to_string(q) + " outside [0, 1]");
+  const Eigen::Index per = static_cast<Eigen::Index>(probabilities.size());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(rows.rows(), descriptors * per);
+  std::vector<double> cdf(static_cast<size_t>(bins));
+  for (Eigen::Index r = 0; r < rows.rows(); ++r)
+    for (int k = 0; k < descriptors; ++k) {
+      double mass = 0.0;
+      for (int b = 0; b < bins; ++b)
+        cdf[static_cast<size_t>(b)] = (mass += rows(r, static_cast<Eigen::Index>(k) * bins + b));
+      if (!(mass > 0)) continue;
+      for (Eigen::Index j = 0; j < per; ++j) {
+        const double target = probabilities[static_cast<size_t>(j)] * mass;
+        int b = 0;
+        while (b + 1 < bins && cdf[static_cast<size_t>(b)] < target) ++b;
+        const double before = b > 0 ? cdf[static_cast<size_t>(b - 1)] : 0.0;
+        const double in_bin = cdf[static_cast<size_t>(b)] - before;
+        const double fraction = in_bin > 0 ? std::clamp((target - before) / in_bin, 0.0, 1.0) : 0.5;
+        out(r, k * per + j) = (b + fraction) / bins;
+      }
+    }
+  return out;
 }
 
 Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,

@@ -21,6 +21,12 @@ enum class MergeLinkage {
   single,      ///< max of W over their pairs (chains of similar edges merge)
 };
 
+/// What `refine_clusters` sees of an edge: per descriptor in use, its histogram's
+enum class RefineFeatures {
+  means,      ///< mean (`histogram_means`)
+  quartiles,  ///< 25th, 50th and 75th percentiles (`histogram_quantiles`): keep the spread
+};
+
 /// Parameters of `cluster_family`.
 struct ClusterParams {
   int parts = 0;             ///< C, number of parts; 0 = suggest it from the eigengap
@@ -47,6 +53,9 @@ struct ClusterParams {
   bool refine = true;
   /// Iterations, covariance regularisation, mixture-EM iterations (0: classification EM only)
   RefineClustersParams refinement{};
+  /// The refinement's features (bench/ACCURACY.md: quartiles beat means on Plier, chairs and
+  /// both synthetic families).
+  RefineFeatures refine_features = RefineFeatures::quartiles;
   /// Further starts of the refinement: k-means (seeds seed+1, seed+2, ...) on the refinement's
   /// features; the refined partition of highest log-likelihood under the last stage's own
   /// objective (mixture, or classification when mixture EM is off) wins, the spectral one

@@ -5,6 +5,8 @@
 
 #include <cosk/core/types.h>
 
+#include <vector>
+
 namespace cosk {
 
 /// Parameters of `refine_clusters`.
@@ -23,6 +25,20 @@ struct RefineClustersParams {
 /// histogram's mean (bin centres). Rows of zeros give 0.
 /// \throws InvalidInput when `rows.cols() != descriptors * bins` or bins < 1
 Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, int bins);
+
+/// Per-edge quantiles of each descriptor: for every block of `bins` normalised histogram bins over
+/// [0, 1], the values at which its cumulative distribution reaches each of `probabilities`
+/// (linear inside the bin). Columns: descriptor-major (descriptor 0's quantiles, then 1's, ...).
+/// Rows of zeros give 0.
+///
+/// Why (for `refine_clusters`): an edge's faces spread over a range of each descriptor (a limb's
+/// edge near the torso holds thin limb faces and thick torso faces); the quartiles keep that
+/// spread, which the mean folds away. Measured (bench/ACCURACY.md): quartiles beat means on
+/// every family with consistent labels.
+/// \throws InvalidInput when `rows.cols() != descriptors * bins`, bins < 1 or a probability is
+///         outside [0, 1]
+Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors, int bins,
+                                    const std::vector<double>& probabilities);
 
 /// Classification EM (Celeux & Govaert 1992) from an initial partition: every cluster is fitted
 /// a Gaussian with full covariance (+ `regularisation` I) and a prior equal to its share of the
