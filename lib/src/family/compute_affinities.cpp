@@ -2,6 +2,7 @@
 #include <cosk/family/compute_affinities.h>
 
 #include "family/detail/emd.h"
+#include "family/detail/huge_pages.h"
 
 #include <nanoflann.hpp>
 #include <tbb/blocked_range.h>
@@ -92,45 +93,66 @@ double kernel_power(double d, AffinityKernel kernel) {
   return kernel == AffinityKernel::squared ? d * d : d;
 }
 
+// W(i, j) = W(j, i) below the diagonal, in tiles: a plain transpose reads one cache line per
+// entry (column stride m). Every entry is written by one task, so any thread count gives the
+// same matrix.
+void mirror_upper_to_lower(Eigen::MatrixXd& W) {
+  constexpr int tile = 64;
+  const int m = static_cast<int>(W.rows());
+  const int tiles = (m + tile - 1) / tile;
+  cosk::parallel_for(tbb::blocked_range<int>(0, tiles), [&](const tbb::blocked_range<int>& range) {
+    for (int jt = range.begin(); jt < range.end(); ++jt) {
+      const int j0 = jt * tile, j1 = std::min(m, j0 + tile);
+      for (int i0 = j0; i0 < m; i0 += tile) {
+        const int i1 = std::min(m, i0 + tile);
+        for (int j = j0; j < j1; ++j)
+          for (int i = std::max(i0, j + 1); i < i1; ++i) W(i, j) = W(j, i);
+      }
+    }
+  });
+}
+
 Eigen::MatrixXd dense_affinity(const CumulativeBlock& block, double scale, AffinityKernel kernel,
                                int local_neighbour) {
   const int m = block.rows;
-  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(m, m);
-  // Column a (contiguous) gets d(b, a) for b < a, each entry computed once and independently
-  // of the thread count; the lower triangle is then mirrored, so W is exactly symmetric.
+  Eigen::MatrixXd W(m, m);  // every entry is written below
+  detail::advise_huge_pages(W.data(), static_cast<size_t>(W.size()) * sizeof(double));
+  // Column a (contiguous) gets entry (b, a) for b < a, each computed once and independently of
+  // the thread count; the upper triangle is then mirrored, so W is exactly symmetric. The
+  // global kernels are applied right away (half the exp calls of weighting both triangles);
+  // local scaling needs every distance first.
+  const bool weight_now = kernel != AffinityKernel::local_scaling;
   cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a) {
       const double* ca = block.row(a);
       double* col = W.col(a).data();
-      for (int b = 0; b < a; ++b) col[b] = detail::emd_from_cumulative(ca, block.row(b), block.bins);
+      for (int b = 0; b < a; ++b) {
+        const double d = detail::emd_from_cumulative(ca, block.row(b), block.bins);
+        col[b] = weight_now ? std::exp(-kernel_power(d, kernel) * scale) : d;
+      }
+      col[a] = 0.0;
     }
   });
-  W.triangularView<Eigen::StrictlyLower>() = W.transpose();
-  if (kernel == AffinityKernel::local_scaling) {
-    // sigma_a: distance to the local_neighbour-th nearest other row (column a, diagonal skipped)
-    const int k = std::min(local_neighbour, m - 1);
-    Eigen::VectorXd local(m);
-    cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
-      std::vector<double> d(static_cast<size_t>(m) - 1);
-      for (int a = range.begin(); a < range.end(); ++a) {
-        size_t j = 0;
-        for (int b = 0; b < m; ++b)
-          if (b != a) d[j++] = W(b, a);
-        std::nth_element(d.begin(), d.begin() + (k - 1), d.end());
-        local(a) = d[static_cast<size_t>(k - 1)];
-      }
-    });
-    cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
-      for (int a = range.begin(); a < range.end(); ++a)
-        for (int b = 0; b < m; ++b)
-          W(b, a) = b == a ? 0.0 : local_scaling_weight(W(b, a), local(a), local(b));
-    });
-    return W;
-  }
+  mirror_upper_to_lower(W);
+  if (weight_now) return W;
+  // local scaling. sigma_a: distance to the local_neighbour-th nearest other row (column a,
+  // diagonal skipped)
+  const int k = std::min(local_neighbour, m - 1);
+  Eigen::VectorXd local(m);
+  cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
+    std::vector<double> d(static_cast<size_t>(m) - 1);
+    for (int a = range.begin(); a < range.end(); ++a) {
+      size_t j = 0;
+      for (int b = 0; b < m; ++b)
+        if (b != a) d[j++] = W(b, a);
+      std::nth_element(d.begin(), d.begin() + (k - 1), d.end());
+      local(a) = d[static_cast<size_t>(k - 1)];
+    }
+  });
   cosk::parallel_for(tbb::blocked_range<int>(0, m, 16), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a)
       for (int b = 0; b < m; ++b)
-        W(b, a) = b == a ? 0.0 : std::exp(-kernel_power(W(b, a), kernel) * scale);
+        W(b, a) = b == a ? 0.0 : local_scaling_weight(W(b, a), local(a), local(b));
   });
   return W;
 }
