@@ -1,6 +1,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/family/aasc.h>
 
+#include "family/detail/huge_pages.h"
 #include "family/detail/splitmix.h"
 
 #include <Spectra/SymEigsSolver.h>
@@ -81,9 +82,20 @@ Embedding embed(const Affinities& A, const Weights& alpha,
   const Eigen::VectorXd scale = (degree.array() + regulariser).rsqrt().matrix();
 
   if (!A.is_sparse) {
-    dense_W.setZero(m, m);  // the buffer is reused across iterations
-    for (int k = 0; k < K; ++k)
-      if (alpha[k] > 0.0) dense_W += alpha[k] * A.dense[k];
+    if (dense_W.rows() != m) {  // the buffer is reused across iterations
+      dense_W.resize(m, m);
+      detail::advise_huge_pages(dense_W.data(), static_cast<size_t>(dense_W.size()) * sizeof(double));
+    }
+    // column by column (one pass over the buffer instead of six), in k order as before
+    cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, m, 32),
+                       [&](const tbb::blocked_range<Eigen::Index>& range) {
+                         for (Eigen::Index j = range.begin(); j < range.end(); ++j) {
+                           auto col = dense_W.col(j);
+                           col.setZero();
+                           for (int k = 0; k < K; ++k)
+                             if (alpha[k] > 0.0) col += alpha[k] * A.dense[k].col(j);
+                         }
+                       });
   }
   NormalisedAffinityOp op(A.is_sparse ? nullptr : &dense_W, A.is_sparse ? &A.sparse : nullptr,
                           alpha, scale);
