@@ -305,11 +305,18 @@ AascResult aasc(const Affinities& affinities, const AascParams& params) {
     const Weights alpha = alpha_of(beta);
     for (int k = 0; k < K; ++k) {
       Eigen::MatrixXd WF(m, params.clusters);
-      for (int col = 0; col < params.clusters; ++col) {  // matrix-vector: no packing of W
-        if (affinities.is_sparse)
+      if (affinities.is_sparse) {
+        for (int col = 0; col < params.clusters; ++col)  // matrix-vector: no packing of W
           WF.col(col).noalias() = affinities.sparse[k] * current.F.col(col);
-        else
-          WF.col(col).noalias() = affinities.dense[k] * current.F.col(col);
+      } else {
+        // W_k is symmetric: row a of W_k F is column a of W_k times F, so W_k is read once (not
+        // once per column of F), and each row is computed alone, whatever the thread count
+        const Eigen::MatrixXd& W = affinities.dense[k];
+        cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, m, 32),
+                           [&](const tbb::blocked_range<Eigen::Index>& range) {
+                             for (Eigen::Index a = range.begin(); a < range.end(); ++a)
+                               WF.row(a).noalias() = W.col(a).transpose() * current.F;
+                           });
       }
       s[k] = degrees[k].dot(row_norm2);
       c[k] = s[k] - current.F.cwiseProduct(WF).sum();
