@@ -65,15 +65,25 @@ void check_input(const Eigen::MatrixXd& H, const AffinityParams& params) {
 }
 
 // Mean of |x_a - x_b| summed over the block's columns, over all pairs a < b: exact, by sorting.
+// Columns are sorted a few at a time in parallel; the sum runs over them in column order, so the
+// result does not depend on the thread count.
 double mean_pairwise_l1(const CumulativeBlock& block) {
+  constexpr int batch = 8;  // columns sorted at once (scratch: batch x m doubles)
   const size_t m = static_cast<size_t>(block.rows);
-  std::vector<double> column(m);
+  const size_t bins = static_cast<size_t>(block.bins);
+  std::vector<double> columns(static_cast<size_t>(std::min(batch, block.bins)) * m);
   double total = 0.0;
-  for (int j = 0; j < block.bins; ++j) {
-    for (size_t r = 0; r < m; ++r) column[r] = block.data[r * static_cast<size_t>(block.bins) + j];
-    std::sort(column.begin(), column.end());
-    for (size_t i = 0; i < m; ++i)
-      total += column[i] * (2.0 * static_cast<double>(i) - static_cast<double>(m - 1));
+  for (int j0 = 0; j0 < block.bins; j0 += batch) {
+    const int count = std::min(batch, block.bins - j0);
+    cosk::parallel_for(0, count, [&](int t) {
+      double* column = columns.data() + static_cast<size_t>(t) * m;
+      for (size_t r = 0; r < m; ++r) column[r] = block.data[r * bins + static_cast<size_t>(j0 + t)];
+      std::sort(column, column + m);
+    });
+    for (int t = 0; t < count; ++t)
+      for (size_t i = 0; i < m; ++i)
+        total += columns[static_cast<size_t>(t) * m + i] *
+                 (2.0 * static_cast<double>(i) - static_cast<double>(m - 1));
   }
   return total / (0.5 * static_cast<double>(m) * static_cast<double>(m - 1));
 }
