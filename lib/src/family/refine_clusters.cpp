@@ -54,46 +54,38 @@ struct Component {
   double constant = 0.0;
 };
 
-/// log(weight * density) of row r up to -p/2 log(2 pi): constant - |L^-1 (x - mean)|^2 / 2.
-double log_weighted_density(const Component& c, const Eigen::MatrixXd& features, Eigen::Index r,
-                            std::vector<double>& z) {
-  const Eigen::Index p = features.cols();
-  double norm2 = 0.0;
-  for (Eigen::Index i = 0; i < p; ++i) {  // forward substitution L z = x - mean
-    double v = features(r, i) - c.mean(i);
-    for (Eigen::Index j = 0; j < i; ++j) v -= c.lower(i, j) * z[static_cast<size_t>(j)];
-    z[static_cast<size_t>(i)] = v / c.lower(i, i);
-    norm2 += z[static_cast<size_t>(i)] * z[static_cast<size_t>(i)];
-  }
-  return c.constant - 0.5 * norm2;
+/// log(weight * density) of every row (rows) under every component (columns), up to
+/// -p/2 log(2 pi): constant - |L^-1 (x - mean)|^2 / 2. One blocked triangular solve per component
+/// (no threads inside Eigen, so the values do not depend on the thread count).
+Eigen::MatrixXd log_weighted_densities(const std::vector<Component>& components,
+                                       const Eigen::MatrixXd& features) {
+  Eigen::MatrixXd out(features.rows(), static_cast<Eigen::Index>(components.size()));
+  cosk::parallel_for(tbb::blocked_range<size_t>(0, components.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t c = range.begin(); c < range.end(); ++c) {
+      const Component& k = components[c];
+      Eigen::MatrixXd z = (features.rowwise() - k.mean).transpose();  // p x n
+      k.lower.triangularView<Eigen::Lower>().solveInPlace(z);
+      out.col(static_cast<Eigen::Index>(c)) = (k.constant - 0.5 * z.colwise().squaredNorm().array()).transpose();
+    }
+  });
+  return out;
 }
 
-/// Components fitted to responsibilities `R` (#rows x clusters; sums in row order), or nothing
-/// when a component's weight is below `min_weight` rows.
+/// Components fitted to responsibilities `R` (#rows x clusters), or nothing when a component's
+/// weight is below `min_weight` rows.
 std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& features,
                                                      const Eigen::MatrixXd& R, double regularisation,
                                                      double min_weight) {
-  const Eigen::Index n = features.rows(), p = features.cols();
+  const Eigen::Index n = features.rows();
   std::vector<Component> out(static_cast<size_t>(R.cols()));
   for (Eigen::Index c = 0; c < R.cols(); ++c) {
-    double w = 0.0;
-    Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(p);
-    for (Eigen::Index r = 0; r < n; ++r) {
-      w += R(r, c);
-      mean += R(r, c) * features.row(r);
-    }
+    const double w = R.col(c).sum();
     if (!(w >= min_weight)) return std::nullopt;
-    mean /= w;
-    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(p, p);
-    for (Eigen::Index r = 0; r < n; ++r) {
-      if (R(r, c) == 0.0) continue;
-      const Eigen::RowVectorXd d = features.row(r) - mean;
-      S.noalias() += R(r, c) * (d.transpose() * d);
-    }
-    S /= w;
-    S.diagonal().array() += regularisation;
     Component& k = out[static_cast<size_t>(c)];
-    k.mean = std::move(mean);
+    k.mean = (R.col(c).transpose() * features) / w;
+    const Eigen::MatrixXd centred = features.rowwise() - k.mean;
+    Eigen::MatrixXd S = centred.transpose() * (centred.array().colwise() * R.col(c).array()).matrix() / w;
+    S.diagonal().array() += regularisation;
     k.lower = Eigen::LLT<Eigen::MatrixXd>(S).matrixL();
     k.constant = std::log(w / static_cast<double>(n)) - k.lower.diagonal().array().log().sum();
   }
@@ -163,23 +155,14 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
     const auto components =
         fit_components(features, one_hot, params.regularisation, static_cast<double>(p + 1));
     if (!components) return renumber_by_first_row(current, clusters);
-    // Assign: every row to its most likely cluster.
+    // Assign: every row to its most likely cluster (ties: the lower index).
+    const Eigen::MatrixXd ll = log_weighted_densities(*components, features);
     Eigen::VectorXi next(n);
-    cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, n), [&](const tbb::blocked_range<Eigen::Index>& range) {
-      std::vector<double> z(static_cast<size_t>(p));
-      for (Eigen::Index r = range.begin(); r < range.end(); ++r) {
-        double best = -std::numeric_limits<double>::infinity();
-        int arg = current(r);
-        for (int c = 0; c < clusters; ++c) {
-          const double ll = log_weighted_density((*components)[static_cast<size_t>(c)], features, r, z);
-          if (ll > best) {
-            best = ll;
-            arg = c;
-          }
-        }
-        next(r) = arg;
-      }
-    });
+    for (Eigen::Index r = 0; r < n; ++r) {
+      Eigen::Index arg = 0;
+      ll.row(r).maxCoeff(&arg);
+      next(r) = static_cast<int>(arg);
+    }
     if (next == current) break;
     std::vector<Eigen::Index> next_count(static_cast<size_t>(clusters), 0);
     for (Eigen::Index r = 0; r < n; ++r) ++next_count[static_cast<size_t>(next(r))];
@@ -207,19 +190,13 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   for (int it = 0; it < std::max(1, params.mixture_iterations); ++it) {
     const auto components = fit_components(features, R, params.regularisation, min_weight);
     if (!components) break;  // a component is fading away: keep the last valid mixture
-    Eigen::MatrixXd next(n, clusters);
-    cosk::parallel_for(tbb::blocked_range<Eigen::Index>(0, n), [&](const tbb::blocked_range<Eigen::Index>& range) {
-      std::vector<double> z(static_cast<size_t>(p));
-      Eigen::VectorXd ll(clusters);
-      for (Eigen::Index r = range.begin(); r < range.end(); ++r) {
-        for (int c = 0; c < clusters; ++c)
-          ll(c) = log_weighted_density((*components)[static_cast<size_t>(c)], features, r, z);
-        const double top = ll.maxCoeff();
-        const double lse = top + std::log((ll.array() - top).exp().sum());
-        next.row(r) = (ll.array() - lse).exp().transpose();
-        row_ll(r) = lse - log_2pi_term;
-      }
-    });
+    Eigen::MatrixXd next = log_weighted_densities(*components, features);
+    for (Eigen::Index r = 0; r < n; ++r) {  // responsibilities by log-sum-exp
+      const double top = next.row(r).maxCoeff();
+      const double lse = top + std::log((next.row(r).array() - top).exp().sum());
+      next.row(r) = (next.row(r).array() - lse).exp();
+      row_ll(r) = lse - log_2pi_term;
+    }
     const double total = row_ll.sum();  // Eigen's sum: fixed order for a given n
     if (it == 0) fit.log_likelihood = total;  // the mixture fitted to the start partition
     if (params.mixture_iterations == 0) break;
