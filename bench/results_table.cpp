@@ -440,6 +440,9 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (double f : {0.05, 0.1, 0.2})
     v.emplace_back("gb=fraction " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.base_fraction = f; });
+  for (double f : {0.1, 0.25})
+    v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4),
+                   [f](P& p) { p.descriptors.gb.contact_band = f; });
   v.emplace_back("sc=peak", [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::peak; });
   v.emplace_back("sc=mean_cosine",
                  [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::mean_cosine; });

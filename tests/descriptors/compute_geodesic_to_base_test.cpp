@@ -1,6 +1,8 @@
 #include <cosk/core/errors.h>
 #include <cosk/descriptors/compute_geodesic_to_base.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/synth/implicit.h>
+#include <cosk/synth/polygonize.h>
 #include <cosk/synth/shapes.h>
 
 #include "descriptors/geodesics_fixtures.h"
@@ -74,4 +76,36 @@ TEST(ComputeGeodesicToBase, RejectsBadInput) {
   EXPECT_THROW(compute_geodesic_to_base(sphere, {.axis = Vec3::Zero()}), InvalidInput);
   EXPECT_THROW(compute_geodesic_to_base(sphere, {.base_fraction = 1.5}), InvalidInput);
   EXPECT_THROW(compute_geodesic_to_base(sphere, {.centre_sample_count = 0}), InvalidInput);
+}
+
+// An arch standing on two legs, one foot raised by 0.15 (12 % of the height): by default the
+// base is the lowest 2 % only (the lower foot), so the raised foot is far from the base; with
+// ground contacts within 25 % of the height, each foot's own lowest 2 % joins the base.
+TEST(ComputeGeodesicToBase, GroundContactsPutARaisedFootInTheBase) {
+  const auto arch = [](const Vec3& p) {
+    using implicit::capsule, implicit::smooth_union;
+    const double left = capsule(p, {-0.6, 0.15, 0}, {-0.6, 1.0, 0}, 0.12);
+    const double right = capsule(p, {0.6, 0.3, 0}, {0.6, 1.0, 0}, 0.12);
+    const double bar = capsule(p, {-0.6, 1.0, 0}, {0.6, 1.0, 0}, 0.15);
+    return smooth_union(smooth_union(left, right, 0.05), bar, 0.05);
+  };
+  const Mesh mesh = polygonize(arch, Eigen::AlignedBox3d(Vec3(-0.9, 0.0, -0.3), Vec3(0.9, 1.2, 0.3)),
+                               {.cell_size = 0.03});
+  const MatX3d c = face_centroids(mesh);
+  const double unit = std::sqrt(surface_area(mesh));
+  const auto gb_at_lowest_face_of = [&](const Eigen::VectorXd& gb, double side) {
+    Eigen::Index low = -1;
+    for (Eigen::Index f = 0; f < c.rows(); ++f)
+      if (c(f, 0) * side > 0 && (low < 0 || c(f, 1) < c(low, 1))) low = f;
+    return gb(low) * unit;
+  };
+  const Eigen::VectorXd plain = compute_geodesic_to_base(mesh);
+  const Eigen::VectorXd contacts = compute_geodesic_to_base(mesh, {.contact_band = 0.25});
+  EXPECT_LT(gb_at_lowest_face_of(plain, -1.0), 0.05);
+  EXPECT_GT(gb_at_lowest_face_of(plain, +1.0), 1.5);  // up one leg, across, down the other
+  EXPECT_LT(gb_at_lowest_face_of(contacts, -1.0), 0.05);
+  EXPECT_LT(gb_at_lowest_face_of(contacts, +1.0), 0.05);
+  // a band below the raised foot leaves it out
+  EXPECT_GT(gb_at_lowest_face_of(compute_geodesic_to_base(mesh, {.contact_band = 0.05}), +1.0), 1.5);
+  EXPECT_THROW(compute_geodesic_to_base(mesh, {.contact_band = 1.5}), InvalidInput);
 }

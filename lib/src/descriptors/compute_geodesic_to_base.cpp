@@ -6,7 +6,10 @@
 #include <cosk/descriptors/heat_geodesics.h>
 #include <cosk/mesh/measures.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <utility>
 #include <vector>
 
 namespace cosk::detail {
@@ -24,6 +27,94 @@ std::vector<int> lowest_fraction(const Eigen::VectorXd& value, double fraction) 
   return chosen;
 }
 
+/// Vertex neighbours (compressed rows) from the faces.
+struct VertexNeighbours {
+  std::vector<int> start, list;
+};
+
+VertexNeighbours vertex_neighbours(const Mesh& mesh) {
+  const Eigen::Index n = mesh.V.rows();
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(static_cast<size_t>(mesh.F.rows()) * 6);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+      pairs.emplace_back(a, b);
+      pairs.emplace_back(b, a);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  VertexNeighbours out;
+  out.start.assign(static_cast<size_t>(n) + 1, 0);
+  for (const auto& [a, b] : pairs) ++out.start[static_cast<size_t>(a) + 1];
+  for (size_t v = 0; v < static_cast<size_t>(n); ++v) out.start[v + 1] += out.start[v];
+  out.list.reserve(pairs.size());
+  for (const auto& [a, b] : pairs) out.list.push_back(b);
+  return out;
+}
+
+/// Ground contacts: the minima of `height` over the surface (found by a sweep from the lowest
+/// vertex up, merging sublevel components; a component dies when it meets an older one) whose
+/// persistence is at least `min_persistence` and whose height is at most `highest`; for each,
+/// the vertices connected to it at heights up to its own + `depth`.
+std::vector<int> ground_contacts(const Mesh& mesh, const Eigen::VectorXd& height, double highest,
+                                 double min_persistence, double depth) {
+  const int n = static_cast<int>(height.size());
+  const VertexNeighbours nb = vertex_neighbours(mesh);
+  std::vector<int> order(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v) order[static_cast<size_t>(v)] = v;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return height(a) < height(b); });
+  std::vector<int> parent(static_cast<size_t>(n), -1), root_min(static_cast<size_t>(n), -1);
+  const auto find = [&](int v) {
+    while (parent[static_cast<size_t>(v)] != v) {
+      parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+      v = parent[static_cast<size_t>(v)];
+    }
+    return v;
+  };
+  std::vector<int> contacts;  // minima that stood out before dying (or never died)
+  for (const int v : order) {
+    parent[static_cast<size_t>(v)] = v;
+    root_min[static_cast<size_t>(v)] = v;
+    for (int i = nb.start[static_cast<size_t>(v)]; i < nb.start[static_cast<size_t>(v) + 1]; ++i) {
+      const int u = nb.list[static_cast<size_t>(i)];
+      if (parent[static_cast<size_t>(u)] < 0) continue;  // not swept yet
+      int a = find(u), b = find(v);
+      if (a == b) continue;
+      // the component with the higher minimum dies here (ties: the later vertex)
+      const int ma = root_min[static_cast<size_t>(a)], mb = root_min[static_cast<size_t>(b)];
+      const bool a_older = height(ma) < height(mb) || (height(ma) == height(mb) && ma < mb);
+      if (!a_older) std::swap(a, b);
+      const int young = root_min[static_cast<size_t>(b)];
+      if (height(v) - height(young) >= min_persistence && height(young) <= highest)
+        contacts.push_back(young);
+      parent[static_cast<size_t>(b)] = a;
+    }
+  }
+  if (n > 0) contacts.push_back(order.front());  // the lowest vertex never dies
+  std::vector<char> in_base(static_cast<size_t>(n), 0);
+  std::vector<int> stack;
+  for (const int m : contacts) {  // flood each contact's own lowest `depth`
+    const double cut = height(m) + depth;
+    stack.assign(1, m);
+    in_base[static_cast<size_t>(m)] = 1;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int i = nb.start[static_cast<size_t>(v)]; i < nb.start[static_cast<size_t>(v) + 1]; ++i) {
+        const int u = nb.list[static_cast<size_t>(i)];
+        if (in_base[static_cast<size_t>(u)] || height(u) > cut) continue;
+        in_base[static_cast<size_t>(u)] = 1;
+        stack.push_back(u);
+      }
+    }
+  }
+  std::vector<int> out;
+  for (int v = 0; v < n; ++v)
+    if (in_base[static_cast<size_t>(v)]) out.push_back(v);
+  return out;
+}
+
 }  // namespace
 
 void check_geodesic_to_base_params(const GeodesicToBaseParams& params) {
@@ -32,14 +123,28 @@ void check_geodesic_to_base_params(const GeodesicToBaseParams& params) {
     throw InvalidInput(with_context(name, "GB base_fraction must lie in [0, 1]"));
   if (params.centre_sample_count < 1)
     throw InvalidInput(with_context(name, "GB centre_sample_count must be at least 1"));
+  if (!(params.contact_band >= 0.0 && params.contact_band <= 1.0))
+    throw InvalidInput(with_context(name, "GB contact_band must lie in [0, 1]"));
   if (!params.axis.allFinite() || !(params.axis.norm() > 0.0))
     throw InvalidInput(with_context(name, "GB axis must be a non-zero finite vector"));
 }
 
 std::vector<int> base_vertices(const Mesh& mesh, const GeodesicToBaseParams& params,
                                const Eigen::VectorXd& agd_per_vertex) {
-  if (params.mode == BaseMode::lowest_along_axis)
-    return lowest_fraction(mesh.V * params.axis.normalized(), params.base_fraction);
+  if (params.mode == BaseMode::lowest_along_axis) {
+    const Eigen::VectorXd height = mesh.V * params.axis.normalized();
+    std::vector<int> base = lowest_fraction(height, params.base_fraction);
+    if (params.contact_band > 0.0 && height.size() > 0) {
+      const double lo = height.minCoeff(), extent = height.maxCoeff() - lo;
+      const std::vector<int> contacts =
+          ground_contacts(mesh, height, lo + params.contact_band * extent,
+                          params.base_fraction * extent, params.base_fraction * extent);
+      std::vector<int> both;
+      std::set_union(base.begin(), base.end(), contacts.begin(), contacts.end(), std::back_inserter(both));
+      base = std::move(both);
+    }
+    return base;
+  }
   return lowest_fraction(agd_per_vertex, params.base_fraction);
 }
 

@@ -91,7 +91,7 @@ std::string per_shape_params(const PipelineParams& p) {
       "sc.rmin", d.sc.min_radius)("sc.rmax", d.sc.max_radius)("sc.unit", d.sc.radius_unit)(
       "sc.reduction", d.sc.reduction)("sc.time", d.sc.time_factor);
   t("agd.samples", d.agd.sample_count)("agd.time", d.agd.time_factor);
-  t("gb.mode", d.gb.mode)("gb.axis", d.gb.axis)("gb.fraction", d.gb.base_fraction)(
+  t("gb.mode", d.gb.mode)("gb.axis", d.gb.axis)("gb.fraction", d.gb.base_fraction)("gb.contacts", d.gb.contact_band)(
       "gb.centres", d.gb.centre_sample_count)("gb.time", d.gb.time_factor);
   t("norm.lo", d.normalize.lower_percentile)("norm.hi", d.normalize.upper_percentile);
   t("hist.bins", p.histograms.bins)("hist.branch", p.histograms.branch_context);

@@ -33,6 +33,12 @@ struct GeodesicToBaseParams {
   BaseMode mode = BaseMode::lowest_along_axis;  ///< default: lowest along `axis` (see above)
   Vec3 axis = Vec3::UnitY();   ///< "up" direction for lowest_along_axis (unit-free, normalised)
   double base_fraction = 0.02;  ///< fraction of the axis extent / AGD range taken as base (0..1)
+  /// lowest_along_axis only: every downward extremity whose lowest point is within this
+  /// fraction of the extent above the shape's lowest point is a ground contact, and its own
+  /// lowest `base_fraction` joins the base (a raised foot counts as a foot). Extremities are
+  /// the minima of the height over the surface that stand out by at least `base_fraction`
+  /// (0-dimensional persistence). 0: the lowest `base_fraction` of the whole shape only.
+  double contact_band = 0.0;
   int centre_sample_count = 32;  ///< FPS sources for the AGD that locates the geodesic centre
   double time_factor = 2.0;     ///< heat-method m in t = m h^2 (dimensionless)
   std::string name = {};        ///< shape name used in error messages (may be empty)
