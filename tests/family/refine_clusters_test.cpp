@@ -154,8 +154,8 @@ TEST(MixtureEm, RemovesTheBiasOfClassificationEmOnOverlappingClouds) {
   EXPECT_GT(em.iterations, 1);
 }
 
-// EM never lowers the likelihood of the mixture fitted to its start; with no iterations it
-// returns the start partition and that mixture's likelihood.
+// EM ends with a likelihood above that of the mixture fitted to its start; with no iterations
+// it returns the start partition and that mixture's likelihood.
 TEST(MixtureEm, RaisesTheLikelihoodOfTheStartMixture) {
   Eigen::VectorXi bayes;
   const Eigen::MatrixXd x = overlapping_clouds(bayes);
@@ -176,6 +176,17 @@ TEST(MixtureEm, NeverEmptiesAClusterAndIsThreadCountIndependent) {
   const MixtureFit fit = mixture_em(x, labels, 2);
   EXPECT_GE((fit.labels.array() == 1).count(), 3);
   EXPECT_GE((fit.labels.array() == 0).count(), 3);
+  // the start partition comes back with its own score, not that of the mixture EM reached
+  const MixtureFit start = mixture_em(x, labels, 2, {.mixture_iterations = 0});
+  ASSERT_EQ(fit.labels, start.labels) << "EM would empty cluster 1 here";
+  EXPECT_EQ(fit.iterations, 0);
+  EXPECT_EQ(fit.log_likelihood, start.log_likelihood);
+  // a start cluster too small for a covariance (2 rows, 2 features): scored, not -infinity
+  Eigen::VectorXi tiny = Eigen::VectorXi::Zero(60);
+  tiny(5) = tiny(6) = 1;
+  const MixtureFit small = mixture_em(x, tiny, 2);
+  EXPECT_EQ(small.labels, tiny);
+  EXPECT_DOUBLE_EQ(small.log_likelihood, classification_log_likelihood(x, tiny, 2));
 
   Eigen::VectorXi bayes;
   const Eigen::MatrixXd y = overlapping_clouds(bayes);

@@ -77,18 +77,32 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
                                                      const Eigen::MatrixXd& R, double regularisation,
                                                      double min_weight) {
   const Eigen::Index n = features.rows();
+  const Eigen::VectorXd weight = R.colwise().sum().transpose();
+  for (Eigen::Index c = 0; c < R.cols(); ++c)
+    if (!(weight(c) >= min_weight)) return std::nullopt;
   std::vector<Component> out(static_cast<size_t>(R.cols()));
-  for (Eigen::Index c = 0; c < R.cols(); ++c) {
-    const double w = R.col(c).sum();
-    if (!(w >= min_weight)) return std::nullopt;
-    Component& k = out[static_cast<size_t>(c)];
-    k.mean = (R.col(c).transpose() * features) / w;
-    const Eigen::MatrixXd centred = features.rowwise() - k.mean;
-    Eigen::MatrixXd S = centred.transpose() * (centred.array().colwise() * R.col(c).array()).matrix() / w;
-    S.diagonal().array() += regularisation;
-    k.lower = Eigen::LLT<Eigen::MatrixXd>(S).matrixL();
-    k.constant = std::log(w / static_cast<double>(n)) - k.lower.diagonal().array().log().sum();
-  }
+  std::vector<char> failed(out.size(), 0);
+  // components are independent: one task each, the same values at any thread count
+  cosk::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t c = range.begin(); c < range.end(); ++c) {
+      const auto col = static_cast<Eigen::Index>(c);
+      const double w = weight(col);
+      Component& g = out[c];
+      g.mean = (R.col(col).transpose() * features) / w;
+      const Eigen::MatrixXd centred = features.rowwise() - g.mean;
+      Eigen::MatrixXd S = centred.transpose() * (centred.array().colwise() * R.col(col).array()).matrix() / w;
+      S.diagonal().array() += regularisation;
+      const Eigen::LLT<Eigen::MatrixXd> llt(S);
+      if (llt.info() != Eigen::Success || !S.allFinite()) {
+        failed[c] = 1;
+        continue;
+      }
+      g.lower = llt.matrixL();
+      g.constant = std::log(w / static_cast<double>(n)) - g.lower.diagonal().array().log().sum();
+    }
+  });
+  for (char f : failed)
+    if (f) throw SolverError("refine_clusters: a cluster covariance is not positive definite");
   return out;
 }
 
@@ -149,7 +163,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
 
   Eigen::VectorXi current = labels;
   for (int it = 0; it < params.max_iterations; ++it) {
-    // Fit: mean, covariance and prior of every cluster (sums in row order).
+    // Fit: mean, covariance and prior of every cluster.
     Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, clusters);
     for (Eigen::Index r = 0; r < n; ++r) one_hot(r, current(r)) = 1.0;
     const auto components =
@@ -181,45 +195,60 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   const double min_weight = static_cast<double>(p + 1);
   const double log_2pi_term = 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
 
+  MixtureFit start{.labels = renumber_by_first_row(labels, clusters)};
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
-  MixtureFit fit{.labels = renumber_by_first_row(labels, clusters),
-                 .log_likelihood = -std::numeric_limits<double>::infinity()};
+  auto components = fit_components(features, R, params.regularisation, min_weight);
+  if (!components) {  // a start cluster too small for a covariance: score the partition as it is
+    start.log_likelihood = classification_log_likelihood(features, labels, clusters, params.regularisation);
+    return start;
+  }
+  // E step: responsibilities (by log-sum-exp) into `resp`; returns the mixture log-likelihood.
   Eigen::VectorXd row_ll(n);
-  double previous = -std::numeric_limits<double>::infinity();
-  for (int it = 0; it < std::max(1, params.mixture_iterations); ++it) {
-    const auto components = fit_components(features, R, params.regularisation, min_weight);
-    if (!components) break;  // a component is fading away: keep the last valid mixture
-    Eigen::MatrixXd next = log_weighted_densities(*components, features);
-    for (Eigen::Index r = 0; r < n; ++r) {  // responsibilities by log-sum-exp
-      const double top = next.row(r).maxCoeff();
-      const double lse = top + std::log((next.row(r).array() - top).exp().sum());
-      next.row(r) = (next.row(r).array() - lse).exp();
+  const auto e_step = [&](const std::vector<Component>& mixture, Eigen::MatrixXd& resp) {
+    resp = log_weighted_densities(mixture, features);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const double top = resp.row(r).maxCoeff();
+      const double lse = top + std::log((resp.row(r).array() - top).exp().sum());
+      resp.row(r) = (resp.row(r).array() - lse).exp();
       row_ll(r) = lse - log_2pi_term;
     }
-    const double total = row_ll.sum();  // Eigen's sum: fixed order for a given n
-    if (it == 0) fit.log_likelihood = total;  // the mixture fitted to the start partition
-    if (params.mixture_iterations == 0) break;
-    R = std::move(next);
-    fit.iterations = it + 1;
-    fit.log_likelihood = total;
+    return row_ll.sum();  // Eigen's sum: a fixed order for a given n
+  };
+  start.log_likelihood = e_step(*components, R);  // the mixture fitted to the start partition
+  if (params.mixture_iterations == 0) return start;
+
+  // The covariance regularisation makes the M step a little off the maximum, so the likelihood
+  // can dip: keep the best mixture seen, stop when an iteration gains less than the tolerance.
+  Eigen::MatrixXd best_R = R;
+  double best = start.log_likelihood, previous = start.log_likelihood;
+  int best_iteration = 1;
+  for (int it = 2; it <= params.mixture_iterations; ++it) {
+    components = fit_components(features, R, params.regularisation, min_weight);
+    if (!components) break;  // a component is fading away: keep the best valid mixture
+    Eigen::MatrixXd next;
+    const double total = e_step(*components, next);
+    if (total > best) {
+      best = total;
+      best_R = next;
+      best_iteration = it;
+    }
     if ((total - previous) / static_cast<double>(std::max<Eigen::Index>(n, 1)) < params.mixture_tolerance) break;
     previous = total;
+    R = std::move(next);
   }
-  if (fit.iterations == 0) return fit;
 
   Eigen::VectorXi map(n);
   std::vector<Eigen::Index> count(static_cast<size_t>(clusters), 0);
   for (Eigen::Index r = 0; r < n; ++r) {
     Eigen::Index arg = 0;
-    R.row(r).maxCoeff(&arg);  // first maximum: ties go to the lower index
+    best_R.row(r).maxCoeff(&arg);  // first maximum: ties go to the lower index
     map(r) = static_cast<int>(arg);
     ++count[static_cast<size_t>(arg)];
   }
   for (Eigen::Index c : count)
-    if (c < p + 1) return fit;  // a cluster would vanish: keep the start partition
-  fit.labels = renumber_by_first_row(map, clusters);
-  return fit;
+    if (c < p + 1) return start;  // a cluster would vanish: keep the start partition and its score
+  return {.labels = renumber_by_first_row(map, clusters), .log_likelihood = best, .iterations = best_iteration};
 }
 
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,

@@ -21,7 +21,7 @@ enum class MergeLinkage {
   single,      ///< max of W over their pairs (chains of similar edges merge)
 };
 
-/// What `refine_clusters` sees of an edge: per descriptor in use, its histogram's
+/// What `refine_clusters` sees of an edge, per descriptor in use: of its histogram, the
 enum class RefineFeatures {
   means,      ///< mean (`histogram_means`)
   quartiles,  ///< 25th, 50th and 75th percentiles (`histogram_quantiles`): keep the spread
@@ -48,7 +48,7 @@ struct ClusterParams {
   /// AASC gives it no weight (for ablations); at least one must be on
   std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};
   /// Refine the k-means partition by `refine_clusters` (classification EM), then `mixture_em`,
-  /// on the per-edge means of the descriptors in use (not in the paper; see `refine_clusters`
+  /// on per-edge features of the descriptors in use (`refine_features`) (not in the paper; see `refine_clusters`
   /// and `mixture_em` for why and bench/ACCURACY.md for the gain).
   bool refine = true;
   /// Iterations, covariance regularisation, mixture-EM iterations (0: classification EM only)

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Refinement of a family clustering: each cluster becomes a full-covariance Gaussian in the
-/// space of per-edge descriptor means, and edges move to their most likely cluster.
+/// Refinement of a family clustering: each cluster becomes a full-covariance Gaussian in a
+/// space of per-edge descriptor features (histogram quartiles or means), and edges move to
+/// their most likely cluster (classification EM, then mixture EM).
 
 #include <cosk/core/types.h>
 
@@ -13,9 +14,10 @@ namespace cosk {
 struct RefineClustersParams {
   int max_iterations = 50;       ///< classification-EM iterations at most, count
   double regularisation = 1e-3;  ///< added to each covariance diagonal (features in [0, 1])
-  /// Iterations of (soft) mixture EM after the classification EM, at most (`mixture_em`);
-  /// 0 keeps the classification-EM partition.
-  int mixture_iterations = 200;
+  /// Iterations (E steps) of (soft) mixture EM after the classification EM, at most
+  /// (`mixture_em`); 0 keeps the classification-EM partition. Measured: 2-61 on the families
+  /// of bench/ACCURACY.md; the cap bounds the cost at 100k edges (about 0.5 s per iteration).
+  int mixture_iterations = 100;
   /// Mixture EM stops when the mean log-likelihood per row gains less than this.
   double mixture_tolerance = 1e-6;
 };
@@ -67,24 +69,32 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
 /// A Gaussian mixture fitted by EM and the partition it gives.
 struct MixtureFit {
   Eigen::VectorXi labels;       ///< every row's most probable component (renumbered by first row)
-  double log_likelihood = 0.0;  ///< mixture log-likelihood of the rows, sum over rows
-  int iterations = 0;           ///< EM iterations run
+  double log_likelihood = 0.0;  ///< log-likelihood of the rows under the returned fit (see below)
+  int iterations = 0;           ///< E steps up to the returned mixture (0: the start partition)
 };
 
 /// Gaussian-mixture EM (Dempster, Laird & Rubin 1977) started from a partition: components
 /// (full covariance + `regularisation` I, weight = share) are fitted to `labels`, then E and M
-/// steps alternate until the mean log-likelihood per row gains less than `mixture_tolerance` or
-/// `mixture_iterations`; every row then takes its most probable component (ties: lower index).
+/// steps alternate until an iteration gains less than `mixture_tolerance` per row or
+/// `mixture_iterations` E steps; the mixture of highest likelihood seen is kept (the covariance
+/// regularisation can make the likelihood dip) and every row takes its most probable component
+/// (ties: lower index).
 ///
 /// Why after `refine_clusters`: classification EM fits each Gaussian to a hard partition, which
 /// biases overlapping components (their tails are cut off, so covariances shrink and
 /// boundaries move toward the smaller cluster; Celeux & Govaert 1993). Mixture EM removes that
-/// bias. Measured (bench/ACCURACY.md): Plier and the synthetic quadrupeds gain, no family loses.
+/// bias. Measured (bench/ACCURACY.md): Plier and the synthetic quadrupeds gain, no family with
+/// consistent labels loses.
 ///
-/// If the fitted mixture would leave a component with fewer most-probable rows than the feature
-/// dimension + 1, the start partition is returned unchanged (with its mixture log-likelihood), so
-/// no cluster vanishes. Deterministic: sums in row order, independent of the thread count.
+/// The start partition comes back (with `iterations` = 0) when `mixture_iterations` is 0 or the
+/// fitted mixture would leave a component with fewer most-probable rows than the feature
+/// dimension + 1 (no cluster vanishes); its score is then the likelihood of the mixture fitted
+/// to it, or, when a start cluster is itself too small for a covariance, its
+/// `classification_log_likelihood` (a lower bound of a mixture likelihood, so such starts stay
+/// comparable). Deterministic: the same values at any thread count.
 /// \throws InvalidInput like `refine_clusters`
+/// \throws SolverError when a fitted covariance is not positive definite (non-finite features
+///         are rejected before, so only on overflow)
 MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels, int clusters,
                       const RefineClustersParams& params = {});
 
