@@ -177,7 +177,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
                                        : histogram_means(rows, descriptor_count, bins);
     std::vector<Eigen::Index> in_use;  // the columns of the descriptors in use
     for (int k = 0; k < descriptor_count; ++k)
-      if (params.use_descriptor[static_cast<size_t>(k)])
+      if (params.use_descriptor[static_cast<size_t>(k)] && params.refine_descriptor[static_cast<size_t>(k)])
         for (Eigen::Index j = 0; j < per; ++j) in_use.push_back(k * per + j);
     const Eigen::MatrixXd features = all(Eigen::all, in_use);
     // Classification EM, then (by default) mixture EM; the start whose result scores highest

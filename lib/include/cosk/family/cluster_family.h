@@ -47,6 +47,8 @@ struct ClusterParams {
   /// descriptors whose affinity takes part (SDF, CF, SC, AGD, GB); a left-out W_k is zero and
   /// AASC gives it no weight (for ablations); at least one must be on
   std::array<bool, descriptor_count> use_descriptor{true, true, true, true, true};
+  /// Descriptors whose features the refinement sees (of those in use)
+  std::array<bool, descriptor_count> refine_descriptor{true, true, true, true, true};
   /// Refine the k-means partition by `refine_clusters` (classification EM), then `mixture_em`,
   /// on per-edge features of the descriptors in use (`refine_features`) (not in the paper; see `refine_clusters`
   /// and `mixture_em` for why and bench/ACCURACY.md for the gain).
