@@ -134,7 +134,7 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Regression guard for the whole pipeline on real data: measured 0.857 (one label 0.586).
+// Regression guard for the whole pipeline on real data: measured 0.858 (one label 0.586).
 TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
@@ -156,7 +156,7 @@ TEST(FamilyAccuracy, PlierWithWholeBranchContextReachesPaperAccuracy) {
 }
 
 // Goal of issue 6 with the paper's per-edge histograms and the defaults (paper Table 1: 80.9 %):
-// measured 0.857 on the 20 shapes (the refinement on histogram quartiles; 0.812 on the means).
+// measured 0.858 on the 20 shapes (the refinement on histogram quartiles; 0.812 on the means).
 TEST(FamilyAccuracy, PlierReachesPaperAccuracy) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
