@@ -428,6 +428,9 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
     });
   v.emplace_back("refine=off", [](P& p) { p.cluster.refine = false; });
   v.emplace_back("mixture=off", [](P& p) { p.cluster.refinement.mixture_iterations = 0; });
+  for (double r : {1e-4, 3e-4, 3e-3, 1e-2})
+    v.emplace_back("refine reg=" + std::to_string(r).substr(0, 6),
+                   [r](P& p) { p.cluster.refinement.regularisation = r; });
   v.emplace_back("features=means", [](P& p) { p.cluster.refine_features = RefineFeatures::means; });
   for (int k : {0, 8})
     v.emplace_back("refine starts=" + std::to_string(k), [k](P& p) { p.cluster.refine_starts = k; });
