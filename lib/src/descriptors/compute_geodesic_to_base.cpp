@@ -5,6 +5,7 @@
 #include <cosk/core/errors.h>
 #include <cosk/descriptors/heat_geodesics.h>
 #include <cosk/mesh/measures.h>
+#include <cosk/mesh/topology.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,32 +28,6 @@ std::vector<int> lowest_fraction(const Eigen::VectorXd& value, double fraction) 
   return chosen;
 }
 
-/// Vertex neighbours (compressed rows) from the faces.
-struct VertexNeighbours {
-  std::vector<int> start, list;
-};
-
-VertexNeighbours vertex_neighbours(const Mesh& mesh) {
-  const Eigen::Index n = mesh.V.rows();
-  std::vector<std::pair<int, int>> pairs;
-  pairs.reserve(static_cast<size_t>(mesh.F.rows()) * 6);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-      pairs.emplace_back(a, b);
-      pairs.emplace_back(b, a);
-    }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  VertexNeighbours out;
-  out.start.assign(static_cast<size_t>(n) + 1, 0);
-  for (const auto& [a, b] : pairs) ++out.start[static_cast<size_t>(a) + 1];
-  for (size_t v = 0; v < static_cast<size_t>(n); ++v) out.start[v + 1] += out.start[v];
-  out.list.reserve(pairs.size());
-  for (const auto& [a, b] : pairs) out.list.push_back(b);
-  return out;
-}
-
 /// Ground contacts: the minima of `height` over the surface (found by a sweep from the lowest
 /// vertex up, merging sublevel components; a component dies when it meets an older one) whose
 /// persistence is at least `min_persistence` and whose height is at most `highest`; for each,
@@ -60,7 +35,7 @@ VertexNeighbours vertex_neighbours(const Mesh& mesh) {
 std::vector<int> ground_contacts(const Mesh& mesh, const Eigen::VectorXd& height, double highest,
                                  double min_persistence, double depth) {
   const int n = static_cast<int>(height.size());
-  const VertexNeighbours nb = vertex_neighbours(mesh);
+  const std::vector<std::vector<int>> neighbours = vertex_adjacency(mesh);
   std::vector<int> order(static_cast<size_t>(n));
   for (int v = 0; v < n; ++v) order[static_cast<size_t>(v)] = v;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return height(a) < height(b); });
@@ -76,8 +51,7 @@ std::vector<int> ground_contacts(const Mesh& mesh, const Eigen::VectorXd& height
   for (const int v : order) {
     parent[static_cast<size_t>(v)] = v;
     root_min[static_cast<size_t>(v)] = v;
-    for (int i = nb.start[static_cast<size_t>(v)]; i < nb.start[static_cast<size_t>(v) + 1]; ++i) {
-      const int u = nb.list[static_cast<size_t>(i)];
+    for (const int u : neighbours[static_cast<size_t>(v)]) {
       if (parent[static_cast<size_t>(u)] < 0) continue;  // not swept yet
       int a = find(u), b = find(v);
       if (a == b) continue;
@@ -101,8 +75,7 @@ std::vector<int> ground_contacts(const Mesh& mesh, const Eigen::VectorXd& height
     while (!stack.empty()) {
       const int v = stack.back();
       stack.pop_back();
-      for (int i = nb.start[static_cast<size_t>(v)]; i < nb.start[static_cast<size_t>(v) + 1]; ++i) {
-        const int u = nb.list[static_cast<size_t>(i)];
+      for (const int u : neighbours[static_cast<size_t>(v)]) {
         if (in_base[static_cast<size_t>(u)] || height(u) > cut) continue;
         in_base[static_cast<size_t>(u)] = 1;
         stack.push_back(u);

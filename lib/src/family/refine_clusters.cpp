@@ -29,6 +29,31 @@ Eigen::VectorXi renumber_by_first_row(const Eigen::VectorXi& labels, int cluster
   return out;
 }
 
+/// The shape check shared by `histogram_means` and `histogram_quantiles`.
+void check_histogram_rows(const char* who, const Eigen::MatrixXd& rows, int descriptors, int bins) {
+  if (bins < 1 || descriptors < 1 || rows.cols() != static_cast<Eigen::Index>(descriptors) * bins)
+    throw InvalidInput(std::string(who) + ": " + std::to_string(rows.cols()) + " columns, expected " +
+                       std::to_string(descriptors) + " x " + std::to_string(bins) + " bins");
+}
+
+/// Every row's column of largest value (the first one on ties: the lower cluster index).
+Eigen::VectorXi row_argmax(const Eigen::MatrixXd& scores) {
+  Eigen::VectorXi out(scores.rows());
+  for (Eigen::Index r = 0; r < scores.rows(); ++r) {
+    Eigen::Index arg = 0;
+    scores.row(r).maxCoeff(&arg);
+    out(r) = static_cast<int>(arg);
+  }
+  return out;
+}
+
+/// Whether some cluster has fewer than `min_rows` rows.
+bool some_cluster_below(const Eigen::VectorXi& labels, int clusters, Eigen::Index min_rows) {
+  std::vector<Eigen::Index> count(static_cast<size_t>(clusters), 0);
+  for (Eigen::Index r = 0; r < labels.size(); ++r) ++count[static_cast<size_t>(labels(r))];
+  return std::any_of(count.begin(), count.end(), [&](Eigen::Index c) { return c < min_rows; });
+}
+
 /// The argument checks shared by `refine_clusters` and `mixture_em`.
 void check_refine_inputs(const char* who, const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
                          int clusters, const RefineClustersParams& params) {
@@ -109,9 +134,7 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
 }  // namespace
 
 Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, int bins) {
-  if (bins < 1 || descriptors < 1 || rows.cols() != static_cast<Eigen::Index>(descriptors) * bins)
-    throw InvalidInput("histogram_means: " + std::to_string(rows.cols()) + " columns, expected " +
-                       std::to_string(descriptors) + " x " + std::to_string(bins) + " bins");
+  check_histogram_rows("histogram_means", rows, descriptors, bins);
   Eigen::MatrixXd means(rows.rows(), descriptors);
   for (Eigen::Index r = 0; r < rows.rows(); ++r)
     for (int k = 0; k < descriptors; ++k) {
@@ -128,9 +151,7 @@ Eigen::MatrixXd histogram_means(const Eigen::MatrixXd& rows, int descriptors, in
 
 Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors, int bins,
                                     const std::vector<double>& probabilities) {
-  if (bins < 1 || descriptors < 1 || rows.cols() != static_cast<Eigen::Index>(descriptors) * bins)
-    throw InvalidInput("histogram_quantiles: " + std::to_string(rows.cols()) + " columns, expected " +
-                       std::to_string(descriptors) + " x " + std::to_string(bins) + " bins");
+  check_histogram_rows("histogram_quantiles", rows, descriptors, bins);
   for (double q : probabilities)
     if (!(q >= 0.0 && q <= 1.0))
       throw InvalidInput("histogram_quantiles: probability " + std::to_string(q) + " outside [0, 1]");
@@ -170,19 +191,9 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
         fit_components(features, one_hot, params.regularisation, static_cast<double>(p + 1));
     if (!components) return renumber_by_first_row(current, clusters);
     // Assign: every row to its most likely cluster (ties: the lower index).
-    const Eigen::MatrixXd ll = log_weighted_densities(*components, features);
-    Eigen::VectorXi next(n);
-    for (Eigen::Index r = 0; r < n; ++r) {
-      Eigen::Index arg = 0;
-      ll.row(r).maxCoeff(&arg);
-      next(r) = static_cast<int>(arg);
-    }
+    Eigen::VectorXi next = row_argmax(log_weighted_densities(*components, features));
     if (next == current) break;
-    std::vector<Eigen::Index> next_count(static_cast<size_t>(clusters), 0);
-    for (Eigen::Index r = 0; r < n; ++r) ++next_count[static_cast<size_t>(next(r))];
-    bool starved = false;
-    for (Eigen::Index c : next_count) starved = starved || c < p + 1;
-    if (starved) break;  // keep every cluster: stop at the last partition
+    if (some_cluster_below(next, clusters, p + 1)) break;  // keep every cluster: stop at the last partition
     current = std::move(next);
   }
   return renumber_by_first_row(current, clusters);
@@ -238,16 +249,8 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
     R = std::move(next);
   }
 
-  Eigen::VectorXi map(n);
-  std::vector<Eigen::Index> count(static_cast<size_t>(clusters), 0);
-  for (Eigen::Index r = 0; r < n; ++r) {
-    Eigen::Index arg = 0;
-    best_R.row(r).maxCoeff(&arg);  // first maximum: ties go to the lower index
-    map(r) = static_cast<int>(arg);
-    ++count[static_cast<size_t>(arg)];
-  }
-  for (Eigen::Index c : count)
-    if (c < p + 1) return start;  // a cluster would vanish: keep the start partition and its score
+  const Eigen::VectorXi map = row_argmax(best_R);
+  if (some_cluster_below(map, clusters, p + 1)) return start;  // a cluster would vanish: keep the start and its score
   return {.labels = renumber_by_first_row(map, clusters), .log_likelihood = best, .iterations = best_iteration};
 }
 
