@@ -2,7 +2,7 @@
 //
 //   cosk_results [--data DIR] [--work DIR] [--families a,b,...] [--max-shapes N]
 //                [--method mcf|contraction] [--kernel squared|paper_linear|local_scaling]
-//                [--ablation [--only PREFIX]] [--diagnose] [--synth-count N]
+//                [--ablation [--only PREFIX]] [--diagnose] [--synth-count N] [--synth-seed S]
 //
 // Families: plier (PSB Plier + labelled-PSB labels, C = 3), quadruped (synthetic, C = 5),
 // humanoid (synthetic, C = 4), chairs (COSEG partial chairs, consistent gt, C = #gt labels),
@@ -101,11 +101,11 @@ bool prepare(Shape& shape, const Mesh& input, const PipelineParams& params, cons
   }
 }
 
-Family load_synth(SynthFamily which, int count, const PipelineParams& params) {
+Family load_synth(SynthFamily which, int count, std::uint64_t seed, const PipelineParams& params) {
   const PipelineSteps steps = default_pipeline_steps(params);
   Family fam;
   fam.name = std::string(to_string(which));
-  const std::vector<SynthShape> members = synth_family({.family = which, .count = count, .seed = 7});
+  const std::vector<SynthShape> members = synth_family({.family = which, .count = count, .seed = seed});
   fam.parts = static_cast<int>(members.front().part_names.size());
   for (const SynthShape& m : members) {
     Shape s;
@@ -446,7 +446,7 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (double f : {0.05, 0.1, 0.2})
     v.emplace_back("gb=fraction " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.base_fraction = f; });
-  for (double f : {0.1, 0.25})
+  for (double f : {0.05, 0.1, 0.25})
     v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.contact_band = f; });
   v.emplace_back("sc=peak", [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::peak; });
@@ -474,6 +474,7 @@ int main(int argc, char** argv) {
   fs::path work = "/tmp/cosk_results";
   std::vector<std::string> families = {"Plier", "quadruped", "humanoid", "chairs"};
   int max_shapes = 0, synth_count = 6;
+  std::uint64_t synth_seed = 7;
   bool ablation = false, diagnostics = false;
   std::string only;  // run only the ablation variants whose name starts with this
   PipelineParams base;
@@ -491,6 +492,7 @@ int main(int argc, char** argv) {
     else if (a == "--families") families = split(next());
     else if (a == "--max-shapes") max_shapes = std::stoi(next());
     else if (a == "--synth-count") synth_count = std::stoi(next());
+    else if (a == "--synth-seed") synth_seed = std::stoull(next());
     else if (a == "--ablation") ablation = true;
     else if (a == "--diagnose") diagnostics = true;
     else if (a == "--kernel") {
@@ -504,7 +506,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: cosk_results [--data DIR] [--work DIR] [--families a,b] "
-                   "[--max-shapes N] [--synth-count N] [--method mcf|contraction] [--kernel K] [--ablation [--only PREFIX]] "
+                   "[--max-shapes N] [--synth-count N] [--synth-seed S] [--method mcf|contraction] [--kernel K] [--ablation [--only PREFIX]] "
                    "[--diagnose]\n");
       return 2;
     }
@@ -515,7 +517,7 @@ int main(int argc, char** argv) {
     try {
       Family fam;
       if (name == "quadruped" || name == "humanoid") {
-        fam = load_synth(*synth_family_from_string(name), synth_count, base);
+        fam = load_synth(*synth_family_from_string(name), synth_count, synth_seed, base);
       } else if (name == "chairs") {
         fam = load_coseg(name, data, work, max_shapes, base);
       } else {
