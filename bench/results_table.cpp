@@ -446,6 +446,11 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (double f : {0.05, 0.1, 0.2})
     v.emplace_back("gb=fraction " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.base_fraction = f; });
+  for (double ridge : {0.0, 0.01, 0.03, 0.1})
+    v.emplace_back("refine covariate=tip ridge " + std::to_string(ridge).substr(0, 4), [ridge](P& p) {
+      p.cluster.refine_covariate = RefineCovariate::tip_distance;
+      p.cluster.refinement.covariate_ridge = ridge;
+    });
   for (double f : {0.05, 0.1, 0.25})
     v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.contact_band = f; });

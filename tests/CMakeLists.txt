@@ -70,6 +70,7 @@ if(TARGET cosk_cli)
 endif()
 cosk_add_test(test_skeleton
   skeleton/collapse_to_graph_test.cpp
+  skeleton/skeleton_topology_test.cpp
   skeleton/resample_skeleton_test.cpp
   skeleton/feature_transform_test.cpp
   skeleton/keep_nodes_inside_test.cpp

@@ -54,6 +54,7 @@ struct RunOptions {
   double branch_context = 0.0;
   std::string up = "y";  // up axis of the family, for the geodesic-distance-to-base descriptor
   bool no_refine = false;  // the paper's plain AASC + k-means, without refine_clusters
+  std::string refine_covariate = "none";  // none | tip (RefineCovariate)
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
@@ -284,6 +285,8 @@ int run(const RunOptions& options) {
     params.descriptors.gb.axis = Vec3::Unit(axis) * (options.up.front() == '-' ? -1.0 : 1.0);
   }
   params.cluster.refine = !options.no_refine;
+  params.cluster.refine_covariate =
+      options.refine_covariate == "tip" ? RefineCovariate::tip_distance : RefineCovariate::none;
   params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
@@ -375,6 +378,12 @@ void register_run(CLI::App& app, Action& selected) {
   sub->add_flag("--no-refine", options->no_refine,
                 "cluster as the paper does (AASC + k-means), without the Gaussian refinement of "
                 "the clusters (refine_clusters, bench/ACCURACY.md)");
+  sub->add_option("--refine-covariate", options->refine_covariate,
+                  "'tip': the refinement's cluster means drift with each edge's skeleton distance "
+                  "to the nearest tip (limb-like families: Plier 92 %, but chairs lose 25 points; "
+                  "bench/ACCURACY.md)")
+      ->check(CLI::IsMember({"none", "tip"}))
+      ->capture_default_str();
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")
       ->check(CLI::NonNegativeNumber);

@@ -135,3 +135,15 @@ TEST(ClusterFamily, OverClusteringMergesBackToCPartsWithEveryLinkage) {
                    .overcluster = 2.0, .linkage = MergeLinkage::single});
   EXPECT_GE(family_purity(sparse, fam, 3), 0.9);
 }
+
+// The tip-distance covariate needs the histograms' tip distances (`edge_histograms` fills them;
+// hand-made histograms may not have them): a clear error, not a silent plain refinement.
+TEST(ClusterFamily, TipDistanceCovariateNeedsTipDistances) {
+  test::PlantedFamily fam = test::make_planted_family({.shapes = 4, .edges_per_shape = 30, .parts = 3});
+  const ClusterParams tip{.parts = 3, .refine_covariate = RefineCovariate::tip_distance};
+  EXPECT_THROW(cluster_family(fam.shapes, tip), InvalidInput);
+  for (EdgeHistograms& h : fam.shapes) h.tip_distance = Eigen::VectorXd::LinSpaced(h.H.rows(), 0.0, 1.0);
+  const FamilyClustering fc = cluster_family(fam.shapes, tip);
+  EXPECT_EQ(fc.parts, 3);
+  EXPECT_GE(family_purity(fc, fam, 3), 0.9);
+}

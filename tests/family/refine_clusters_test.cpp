@@ -240,3 +240,80 @@ TEST(RefineClusters, QuartilesSeparateSameMeanDifferentSpread) {
   EXPECT_GT(q(0, 0) - q(1, 0), 0.3);
   EXPECT_GT(q(1, 1) - q(0, 1), 0.3);
 }
+
+namespace {
+
+/// Two clouds that drift in opposite directions along a known coordinate t in [0, 1]: x0 = t in
+/// cloud 0 and 1 - t in cloud 1 (noise 0.02), x1 noise only. Their marginals in x are the same,
+/// so plain Gaussians cannot tell them apart; given t they barely overlap.
+Eigen::MatrixXd drifting_clouds(int per_cloud, Eigen::VectorXi& truth, Eigen::MatrixXd& t) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> along(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  Eigen::MatrixXd x(2 * per_cloud, 2);
+  t.resize(2 * per_cloud, 1);
+  truth.resize(2 * per_cloud);
+  for (int i = 0; i < 2 * per_cloud; ++i) {
+    truth(i) = i % 2;
+    t(i, 0) = along(rng);
+    x(i, 0) = (truth(i) == 0 ? t(i, 0) : 1.0 - t(i, 0)) + noise(rng);
+    x(i, 1) = noise(rng);
+  }
+  return x;
+}
+
+/// `labels` with every `every`-th row moved to the other of two clusters.
+Eigen::VectorXi with_flips(Eigen::VectorXi labels, int every) {
+  for (Eigen::Index i = 0; i < labels.size(); i += every) labels(i) = 1 - labels(i);
+  return labels;
+}
+
+}  // namespace
+
+// With the drift coordinate as a covariate, each cluster's mean follows it (a regression), and
+// a start with a third of the rows mislabelled is corrected; plain Gaussians cannot do it.
+TEST(RefineClusters, CovariatesSeparateCloudsThatDriftApart) {
+  Eigen::VectorXi truth;
+  Eigen::MatrixXd t;
+  const Eigen::MatrixXd x = drifting_clouds(200, truth, t);
+  const Eigen::VectorXi start = with_flips(truth, 3);
+  ASSERT_LT(agreement(start, truth), 0.7);
+  const RefineClustersParams plain_ls{.covariate_ridge = 0.0};
+  const Eigen::VectorXi with_t = refine_clusters(x, start, 2, plain_ls, t);
+  const MixtureFit mixture = mixture_em(x, with_t, 2, plain_ls, t);
+  EXPECT_GT(agreement(with_t, truth), 0.95);
+  EXPECT_GT(agreement(mixture.labels, truth), 0.95);
+  const Eigen::VectorXi without = refine_clusters(x, start, 2);
+  EXPECT_LT(agreement(mixture_em(x, without, 2).labels, truth), 0.8);
+  // the likelihood with the covariate scores the true partition above the flipped start
+  EXPECT_GT(classification_log_likelihood(x, truth, 2, 1e-3, t),
+            classification_log_likelihood(x, start, 2, 1e-3, t));
+  // the default ridge shrinks the slopes a little and still separates them
+  EXPECT_GT(agreement(refine_clusters(x, start, 2, {}, t), truth), 0.95);
+}
+
+// Zero covariate columns are no covariates: the same partitions and scores.
+TEST(RefineClusters, NoCovariateColumnsMeansPlainGaussians) {
+  Eigen::VectorXi bayes;
+  const Eigen::MatrixXd x = overlapping_clouds(bayes);
+  const Eigen::MatrixXd none(x.rows(), 0);
+  const Eigen::VectorXi start = with_flips(bayes, 4);
+  EXPECT_EQ(refine_clusters(x, start, 2, {}, none), refine_clusters(x, start, 2));
+  EXPECT_EQ(mixture_em(x, start, 2, {}, none).log_likelihood, mixture_em(x, start, 2).log_likelihood);
+  EXPECT_EQ(classification_log_likelihood(x, start, 2, 1e-3, none),
+            classification_log_likelihood(x, start, 2));
+}
+
+TEST(RefineClusters, RejectsBadCovariates) {
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(20, 2);
+  const Eigen::VectorXi labels = Eigen::VectorXi::Zero(20);
+  EXPECT_THROW(refine_clusters(x, labels, 1, {}, Eigen::MatrixXd::Zero(19, 1)), InvalidInput);
+  EXPECT_THROW(mixture_em(x, labels, 1, {}, Eigen::MatrixXd::Zero(19, 1)), InvalidInput);
+  Eigen::MatrixXd nan = Eigen::MatrixXd::Zero(20, 1);
+  nan(3, 0) = std::nan("");
+  EXPECT_THROW(refine_clusters(x, labels, 1, {}, nan), InvalidInput);
+  EXPECT_THROW(refine_clusters(x, labels, 1, {.covariate_ridge = -1.0}, Eigen::MatrixXd::Zero(20, 1)),
+               InvalidInput);
+  EXPECT_THROW(classification_log_likelihood(x, labels, 1, 1e-3, Eigen::MatrixXd::Zero(19, 1)),
+               InvalidInput);
+}

@@ -6,6 +6,7 @@
 #include <cosk/io/write_mesh.h>
 #include <cosk/pipeline/run_family_sequential.h>
 #include <cosk/pipeline/shape_cache.h>
+#include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/synth/shapes.h>
 #include <cosk/synth/synth_family.h>
 
@@ -50,6 +51,7 @@ void expect_same_shapes(const FamilyResult& a, const FamilyResult& b) {
     EXPECT_EQ(a.shapes[i].skeleton->nodes, b.shapes[i].skeleton->nodes);
     EXPECT_EQ(a.shapes[i].skeleton->face_to_edge, b.shapes[i].skeleton->face_to_edge);
     EXPECT_EQ(a.shapes[i].histograms->H, b.shapes[i].histograms->H);
+    EXPECT_EQ(a.shapes[i].histograms->tip_distance, b.shapes[i].histograms->tip_distance);
     EXPECT_EQ(a.shapes[i].cluster_labels, b.shapes[i].cluster_labels);
     EXPECT_EQ(a.shapes[i].coskeleton->edge_label, b.shapes[i].coskeleton->edge_label);
     EXPECT_EQ(a.shapes[i].segmentation->face_label, b.shapes[i].segmentation->face_label);
@@ -132,6 +134,8 @@ TEST(ShapeCache, EntriesRoundTripBitForBitAndDamagedOnesAreMisses) {
   EXPECT_EQ(back->histograms.bins, 2);
   EXPECT_EQ(back->histograms.H, shape.histograms->H);
   EXPECT_EQ(back->histograms.empty, shape.histograms->empty);
+  // not stored: derived from the cached skeleton, as edge_histograms derives it
+  EXPECT_EQ(back->histograms.tip_distance, edge_tip_distance(back->skeleton));
   std::vector<fs::path> leftovers;
   for (const auto& entry : fs::directory_iterator(dir)) leftovers.push_back(entry.path().filename());
   EXPECT_EQ(leftovers, std::vector<fs::path>{"0123456789abcdef.coskcache"});  // no temporary files

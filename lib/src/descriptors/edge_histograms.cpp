@@ -56,6 +56,7 @@ EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,
   out.bins = bins;
   out.H = Eigen::MatrixXd::Zero(ne, descriptor_count * bins);
   out.empty.assign(static_cast<size_t>(ne), false);
+  out.tip_distance = edge_tip_distance(skeleton);
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int e = skeleton.face_to_edge(f);
     const double w = edge_area(e) > 0 ? area(f) : 1.0;

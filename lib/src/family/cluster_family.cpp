@@ -111,6 +111,11 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     if (h.empty.size() != static_cast<size_t>(h.H.rows()))
       throw InvalidInput(name + ": empty flags for " + std::to_string(h.empty.size()) +
                          " edges, histograms for " + std::to_string(h.H.rows()));
+    if (params.refine && params.refine_covariate != RefineCovariate::none &&
+        h.tip_distance.size() != h.H.rows())
+      throw InvalidInput(name + ": tip distances for " + std::to_string(h.tip_distance.size()) +
+                         " edges, histograms for " + std::to_string(h.H.rows()) +
+                         " (the refinement's covariate)");
     total += h.H.rows();
     for (bool e : h.empty) used += e ? 0 : 1;
   }
@@ -180,13 +185,22 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
       if (params.use_descriptor[static_cast<size_t>(k)] && params.refine_descriptor[static_cast<size_t>(k)])
         for (Eigen::Index j = 0; j < per; ++j) in_use.push_back(k * per + j);
     const Eigen::MatrixXd features = all(Eigen::all, in_use);
+    Eigen::MatrixXd covariates;  // rows in the order of `rows`
+    if (params.refine_covariate == RefineCovariate::tip_distance) {
+      covariates.resize(used, 1);
+      Eigen::Index row = 0;
+      for (const EdgeHistograms& h : shapes)
+        for (Eigen::Index e = 0; e < h.H.rows(); ++e)
+          if (!h.empty[static_cast<size_t>(e)]) covariates(row++, 0) = h.tip_distance(e);
+    }
     // Classification EM, then (by default) mixture EM; the start whose result scores highest
     // on the last stage's own objective wins.
     const auto refine_from = [&](const Eigen::VectorXi& start) -> std::pair<Eigen::VectorXi, double> {
-      Eigen::VectorXi labels = refine_clusters(features, start, C, params.refinement);
+      Eigen::VectorXi labels = refine_clusters(features, start, C, params.refinement, covariates);
       if (params.refinement.mixture_iterations == 0)
-        return {labels, classification_log_likelihood(features, labels, C, params.refinement.regularisation)};
-      MixtureFit mixture = mixture_em(features, labels, C, params.refinement);
+        return {labels, classification_log_likelihood(features, labels, C, params.refinement.regularisation,
+                                                      covariates, params.refinement.covariate_ridge)};
+      MixtureFit mixture = mixture_em(features, labels, C, params.refinement, covariates);
       return {std::move(mixture.labels), mixture.log_likelihood};
     };
     auto [labels, best] = refine_from(km.labels);

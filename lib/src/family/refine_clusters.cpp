@@ -56,7 +56,8 @@ bool some_cluster_below(const Eigen::VectorXi& labels, int clusters, Eigen::Inde
 
 /// The argument checks shared by `refine_clusters` and `mixture_em`.
 void check_refine_inputs(const char* who, const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                         int clusters, const RefineClustersParams& params) {
+                         int clusters, const RefineClustersParams& params,
+                         const Eigen::MatrixXd& covariates) {
   const std::string name(who);
   const Eigen::Index n = features.rows();
   if (clusters < 1) throw InvalidInput(name + ": clusters must be >= 1");
@@ -66,29 +67,50 @@ void check_refine_inputs(const char* who, const Eigen::MatrixXd& features, const
   if (n > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= clusters))
     throw InvalidInput(name + ": a label is outside [0, " + std::to_string(clusters) + ")");
   if (!features.allFinite()) throw InvalidInput(name + ": non-finite features");
+  if (covariates.cols() > 0 && covariates.rows() != n)
+    throw InvalidInput(name + ": " + std::to_string(covariates.rows()) + " covariate rows for " +
+                       std::to_string(n) + " rows");
+  if (!covariates.allFinite()) throw InvalidInput(name + ": non-finite covariates");
   if (params.max_iterations < 0 || !(params.regularisation > 0) ||
       !std::isfinite(params.regularisation) || params.mixture_iterations < 0 ||
-      !(params.mixture_tolerance >= 0))
-    throw InvalidInput(name + ": iterations must be >= 0, regularisation > 0 and tolerance >= 0");
+      !(params.mixture_tolerance >= 0) || !(params.covariate_ridge >= 0) || !std::isfinite(params.covariate_ridge))
+    throw InvalidInput(name + ": iterations must be >= 0, regularisation > 0, tolerance and covariate_ridge >= 0");
 }
 
-/// A Gaussian component: mean, Cholesky factor L of its covariance, log weight - log det / 2.
+/// A Gaussian component: mean (or, with covariates, regression coefficients), Cholesky factor
+/// L of its covariance, log weight - log det / 2.
 struct Component {
-  Eigen::RowVectorXd mean;
+  Eigen::RowVectorXd mean;       ///< without covariates
+  Eigen::MatrixXd coefficients;  ///< with covariates: `(1 + q) x p`, mean of row r = design.row(r) * B
   Eigen::MatrixXd lower;
   double constant = 0.0;
 };
+
+/// The rows minus their component's mean (`#rows x p`).
+Eigen::MatrixXd residuals(const Component& k, const Eigen::MatrixXd& features, const Eigen::MatrixXd& design) {
+  if (design.cols() == 0) return features.rowwise() - k.mean;
+  return features - design * k.coefficients;
+}
+
+/// `[1 covariates]` (`#rows x (1 + q)`), or an empty matrix without covariates.
+Eigen::MatrixXd design_matrix(const Eigen::MatrixXd& covariates, Eigen::Index rows) {
+  if (covariates.cols() == 0) return {};
+  Eigen::MatrixXd d(rows, 1 + covariates.cols());
+  d.col(0).setOnes();
+  d.rightCols(covariates.cols()) = covariates;
+  return d;
+}
 
 /// log(weight * density) of every row (rows) under every component (columns), up to
 /// -p/2 log(2 pi): constant - |L^-1 (x - mean)|^2 / 2. One blocked triangular solve per component
 /// (no threads inside Eigen, so the values do not depend on the thread count).
 Eigen::MatrixXd log_weighted_densities(const std::vector<Component>& components,
-                                       const Eigen::MatrixXd& features) {
+                                       const Eigen::MatrixXd& features, const Eigen::MatrixXd& design) {
   Eigen::MatrixXd out(features.rows(), static_cast<Eigen::Index>(components.size()));
   cosk::parallel_for(tbb::blocked_range<size_t>(0, components.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t c = range.begin(); c < range.end(); ++c) {
       const Component& k = components[c];
-      Eigen::MatrixXd z = (features.rowwise() - k.mean).transpose();  // p x n
+      Eigen::MatrixXd z = residuals(k, features, design).transpose();  // p x n
       k.lower.triangularView<Eigen::Lower>().solveInPlace(z);
       out.col(static_cast<Eigen::Index>(c)) = (k.constant - 0.5 * z.colwise().squaredNorm().array()).transpose();
     }
@@ -96,11 +118,32 @@ Eigen::MatrixXd log_weighted_densities(const std::vector<Component>& components,
   return out;
 }
 
+/// Weighted least squares of `features` on `design` = [1 covariates] with weights `r` (sum
+/// `w`), the slopes shrunk by `ridge` x w: solved on covariates centred at their weighted mean
+/// (so the ridge leaves the intercept alone), returned for the uncentred design.
+Eigen::MatrixXd regression_coefficients(const Eigen::MatrixXd& features, const Eigen::MatrixXd& design,
+                                        const Eigen::VectorXd& r, double w, double ridge) {
+  const Eigen::Index q = design.cols() - 1;
+  const Eigen::RowVectorXd centre = (r.transpose() * design.rightCols(q)) / w;
+  Eigen::MatrixXd centred(design.rows(), design.cols());
+  centred.col(0).setOnes();
+  centred.rightCols(q) = design.rightCols(q).rowwise() - centre;
+  const Eigen::MatrixXd weighted = centred.array().colwise() * r.array();
+  Eigen::MatrixXd normal = weighted.transpose() * centred;
+  normal.diagonal().array() += 1e-9 * w;  // a covariate constant in the cluster: slope 0
+  normal.diagonal().tail(q).array() += ridge * w;
+  Eigen::MatrixXd b = normal.ldlt().solve(weighted.transpose() * features);
+  b.row(0) -= centre * b.bottomRows(q);
+  return b;
+}
+
 /// Components fitted to responsibilities `R` (#rows x clusters), or nothing when a component's
-/// weight is below `min_weight` rows.
+/// weight is below `min_weight` rows. With covariates (`design` non-empty) every component's
+/// mean is a weighted least-squares regression on them.
 std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& features,
+                                                     const Eigen::MatrixXd& design,
                                                      const Eigen::MatrixXd& R, double regularisation,
-                                                     double min_weight) {
+                                                     double min_weight, double ridge = 0.0) {
   const Eigen::Index n = features.rows();
   const Eigen::VectorXd weight = R.colwise().sum().transpose();
   for (Eigen::Index c = 0; c < R.cols(); ++c)
@@ -113,8 +156,12 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
       const auto col = static_cast<Eigen::Index>(c);
       const double w = weight(col);
       Component& g = out[c];
-      g.mean = (R.col(col).transpose() * features) / w;
-      const Eigen::MatrixXd centred = features.rowwise() - g.mean;
+      if (design.cols() == 0) {
+        g.mean = (R.col(col).transpose() * features) / w;
+      } else {
+        g.coefficients = regression_coefficients(features, design, R.col(col), w, ridge);
+      }
+      const Eigen::MatrixXd centred = residuals(g, features, design);
       Eigen::MatrixXd S = centred.transpose() * (centred.array().colwise() * R.col(col).array()).matrix() / w;
       S.diagonal().array() += regularisation;
       const Eigen::LLT<Eigen::MatrixXd> llt(S);
@@ -129,6 +176,11 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
   for (char f : failed)
     if (f) throw SolverError("refine_clusters: a cluster covariance is not positive definite");
   return out;
+}
+
+/// Rows needed by a cluster for its covariance (and regression): p + 1 + q.
+Eigen::Index min_cluster_rows(const Eigen::MatrixXd& features, const Eigen::MatrixXd& covariates) {
+  return features.cols() + 1 + covariates.cols();
 }
 
 }  // namespace
@@ -178,46 +230,54 @@ Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors
 }
 
 Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                                int clusters, const RefineClustersParams& params) {
-  const Eigen::Index n = features.rows(), p = features.cols();
-  check_refine_inputs("refine_clusters", features, labels, clusters, params);
+                                int clusters, const RefineClustersParams& params,
+                                const Eigen::MatrixXd& covariates) {
+  const Eigen::Index n = features.rows();
+  check_refine_inputs("refine_clusters", features, labels, clusters, params, covariates);
+  const Eigen::MatrixXd design = design_matrix(covariates, n);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates);
 
   Eigen::VectorXi current = labels;
   for (int it = 0; it < params.max_iterations; ++it) {
-    // Fit: mean, covariance and prior of every cluster.
+    // Fit: mean (or regression), covariance and prior of every cluster.
     Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, clusters);
     for (Eigen::Index r = 0; r < n; ++r) one_hot(r, current(r)) = 1.0;
     const auto components =
-        fit_components(features, one_hot, params.regularisation, static_cast<double>(p + 1));
+        fit_components(features, design, one_hot, params.regularisation, static_cast<double>(min_rows),
+                       params.covariate_ridge);
     if (!components) return renumber_by_first_row(current, clusters);
     // Assign: every row to its most likely cluster (ties: the lower index).
-    Eigen::VectorXi next = row_argmax(log_weighted_densities(*components, features));
+    Eigen::VectorXi next = row_argmax(log_weighted_densities(*components, features, design));
     if (next == current) break;
-    if (some_cluster_below(next, clusters, p + 1)) break;  // keep every cluster: stop at the last partition
+    if (some_cluster_below(next, clusters, min_rows)) break;  // keep every cluster: stop at the last partition
     current = std::move(next);
   }
   return renumber_by_first_row(current, clusters);
 }
 
 MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels, int clusters,
-                      const RefineClustersParams& params) {
-  check_refine_inputs("mixture_em", features, labels, clusters, params);
+                      const RefineClustersParams& params, const Eigen::MatrixXd& covariates) {
+  check_refine_inputs("mixture_em", features, labels, clusters, params, covariates);
   const Eigen::Index n = features.rows(), p = features.cols();
-  const double min_weight = static_cast<double>(p + 1);
+  const Eigen::MatrixXd design = design_matrix(covariates, n);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates);
+  const double min_weight = static_cast<double>(min_rows);
   const double log_2pi_term = 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
 
   MixtureFit start{.labels = renumber_by_first_row(labels, clusters)};
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
-  auto components = fit_components(features, R, params.regularisation, min_weight);
+  auto components = fit_components(features, design, R, params.regularisation, min_weight, params.covariate_ridge);
   if (!components) {  // a start cluster too small for a covariance: score the partition as it is
-    start.log_likelihood = classification_log_likelihood(features, labels, clusters, params.regularisation);
+    start.log_likelihood =
+        classification_log_likelihood(features, labels, clusters, params.regularisation, covariates,
+                                      params.covariate_ridge);
     return start;
   }
   // E step: responsibilities (by log-sum-exp) into `resp`; returns the mixture log-likelihood.
   Eigen::VectorXd row_ll(n);
   const auto e_step = [&](const std::vector<Component>& mixture, Eigen::MatrixXd& resp) {
-    resp = log_weighted_densities(mixture, features);
+    resp = log_weighted_densities(mixture, features, design);
     for (Eigen::Index r = 0; r < n; ++r) {
       const double top = resp.row(r).maxCoeff();
       const double lse = top + std::log((resp.row(r).array() - top).exp().sum());
@@ -235,7 +295,7 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   double best = start.log_likelihood, previous = start.log_likelihood;
   int best_iteration = 1;
   for (int it = 2; it <= params.mixture_iterations; ++it) {
-    components = fit_components(features, R, params.regularisation, min_weight);
+    components = fit_components(features, design, R, params.regularisation, min_weight, params.covariate_ridge);
     if (!components) break;  // a component is fading away: keep the best valid mixture
     Eigen::MatrixXd next;
     const double total = e_step(*components, next);
@@ -250,35 +310,34 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   }
 
   const Eigen::VectorXi map = row_argmax(best_R);
-  if (some_cluster_below(map, clusters, p + 1)) return start;  // a cluster would vanish: keep the start and its score
+  if (some_cluster_below(map, clusters, min_rows)) return start;  // a cluster would vanish: keep the start and its score
   return {.labels = renumber_by_first_row(map, clusters), .log_likelihood = best, .iterations = best_iteration};
 }
 
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                                     int clusters, double regularisation) {
-  if (labels.size() != features.rows() || clusters < 1 || !(regularisation > 0))
-    throw InvalidInput("classification_log_likelihood: labels and rows differ, clusters < 1 or "
-                       "regularisation <= 0");
+                                     int clusters, double regularisation,
+                                     const Eigen::MatrixXd& covariates, double covariate_ridge) {
+  if (labels.size() != features.rows() || clusters < 1 || !(regularisation > 0) ||
+      (covariates.cols() > 0 && covariates.rows() != features.rows()))
+    throw InvalidInput("classification_log_likelihood: labels, covariates and rows differ, "
+                       "clusters < 1 or regularisation <= 0");
   const Eigen::Index n = features.rows();
+  if (n > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= clusters))
+    throw InvalidInput("classification_log_likelihood: a label is outside [0, " +
+                       std::to_string(clusters) + ")");
+  // the non-empty clusters, one-hot; each is fitted as in the refinement and its rows scored
+  std::vector<Eigen::Index> column(static_cast<size_t>(clusters), -1);
+  Eigen::Index used = 0;
+  for (Eigen::Index r = 0; r < n; ++r)
+    if (Eigen::Index& c = column[static_cast<size_t>(labels(r))]; c < 0) c = used++;
+  Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, used);
+  for (Eigen::Index r = 0; r < n; ++r) one_hot(r, column[static_cast<size_t>(labels(r))]) = 1.0;
+  const Eigen::MatrixXd design = design_matrix(covariates, n);
+  const auto components = fit_components(features, design, one_hot, regularisation, 1.0, covariate_ridge);
+  if (!components) return 0.0;  // no rows
+  const Eigen::MatrixXd ll = log_weighted_densities(*components, features, design);
   double total = 0.0;
-  for (int c = 0; c < clusters; ++c) {
-    std::vector<Eigen::Index> rows;
-    for (Eigen::Index r = 0; r < n; ++r)
-      if (labels(r) == c) rows.push_back(r);
-    if (rows.empty()) continue;
-    const Eigen::MatrixXd x = features(rows, Eigen::all);
-    const Eigen::RowVectorXd mean = x.colwise().mean();
-    const Eigen::MatrixXd d = x.rowwise() - mean;
-    Eigen::MatrixXd S = d.transpose() * d / static_cast<double>(rows.size());
-    S.diagonal().array() += regularisation;
-    const Eigen::LLT<Eigen::MatrixXd> llt(S);
-    const Eigen::MatrixXd L = llt.matrixL();
-    const double logdet = 2.0 * L.diagonal().array().log().sum();
-    const Eigen::MatrixXd z = L.triangularView<Eigen::Lower>().solve(d.transpose());
-    total += static_cast<double>(rows.size()) *
-                 (std::log(static_cast<double>(rows.size()) / static_cast<double>(n)) - 0.5 * logdet) -
-             0.5 * z.squaredNorm();
-  }
+  for (Eigen::Index r = 0; r < n; ++r) total += ll(r, column[static_cast<size_t>(labels(r))]);
   return total;
 }
 

@@ -52,7 +52,12 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                         {"refine_clusters", params.cluster.refine},
                         {"refine_starts", params.cluster.refine ? params.cluster.refine_starts : 0},
                         {"mixture_em", params.cluster.refine &&
-                                           params.cluster.refinement.mixture_iterations > 0}};
+                                           params.cluster.refinement.mixture_iterations > 0},
+                        {"refine_covariate",
+                         params.cluster.refine &&
+                                 params.cluster.refine_covariate == RefineCovariate::tip_distance
+                             ? "tip_distance"
+                             : "none"}};
   json["parts"] = result.clustering.parts;
   json["parts_suggested"] = result.clustering.parts_suggested;
   json["aasc_iterations"] = result.clustering.iterations;

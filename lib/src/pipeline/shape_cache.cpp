@@ -1,6 +1,7 @@
 #include <cosk/pipeline/shape_cache.h>
 
 #include <cosk/core/errors.h>
+#include <cosk/skeleton/skeleton_topology.h>
 
 #include <array>
 #include <cstdint>
@@ -213,6 +214,11 @@ std::optional<CachedShape> read_cached_shape(const fs::path& dir, const std::str
   c.histograms.empty.assign(static_cast<size_t>(empty.size()), false);
   for (Eigen::Index e = 0; e < empty.size(); ++e) c.histograms.empty[static_cast<size_t>(e)] = empty(e) != 0;
   if (!consistent(c)) return std::nullopt;
+  try {  // derived from the skeleton, not stored
+    c.histograms.tip_distance = edge_tip_distance(c.skeleton);
+  } catch (const InvalidInput&) {
+    return std::nullopt;  // a self-loop: not an entry we wrote
+  }
   return c;
 }
 

@@ -2,8 +2,13 @@
 
 #include <cosk/core/errors.h>
 
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cosk {
@@ -76,6 +81,50 @@ Eigen::VectorXi skeleton_branches(const Skeleton& skeleton) {
     branch(e) = r;
   }
   return branch;
+}
+
+Eigen::VectorXd edge_tip_distance(const Skeleton& skeleton) {
+  const SkeletonTopology topology = skeleton_topology(skeleton);  // validates the edges
+  const Eigen::Index nn = skeleton.nodes.rows(), ne = skeleton.edges.rows();
+  std::vector<std::vector<std::pair<int, double>>> adjacent(static_cast<size_t>(nn));
+  Eigen::VectorXd length(ne);
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    const int a = skeleton.edges(e, 0), b = skeleton.edges(e, 1);
+    length(e) = (skeleton.nodes.row(a) - skeleton.nodes.row(b)).norm();
+    adjacent[static_cast<size_t>(a)].emplace_back(b, length(e));
+    adjacent[static_cast<size_t>(b)].emplace_back(a, length(e));
+  }
+  // Dijkstra from every leaf at once; ties pop by node index, so the result is deterministic.
+  constexpr double unreached = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(static_cast<size_t>(nn), unreached);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (Eigen::Index v = 0; v < nn; ++v)
+    if (topology.degree(v) == 1) {
+      dist[static_cast<size_t>(v)] = 0.0;
+      queue.emplace(0.0, static_cast<int>(v));
+    }
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<size_t>(v)]) continue;
+    for (const auto& [w, l] : adjacent[static_cast<size_t>(v)])
+      if (d + l < dist[static_cast<size_t>(w)]) {
+        dist[static_cast<size_t>(w)] = d + l;
+        queue.emplace(d + l, w);
+      }
+  }
+  Eigen::VectorXd out(ne);
+  double largest = 0.0;
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    const double a = dist[static_cast<size_t>(skeleton.edges(e, 0))];
+    const double b = dist[static_cast<size_t>(skeleton.edges(e, 1))];
+    out(e) = std::min(a, b) + 0.5 * length(e);  // the midpoint, reached through the nearer end
+    if (std::isfinite(out(e))) largest = std::max(largest, out(e));
+  }
+  for (Eigen::Index e = 0; e < ne; ++e)
+    out(e) = std::isfinite(out(e)) && largest > 0 ? out(e) / largest : 1.0;
+  return out;
 }
 
 }  // namespace cosk

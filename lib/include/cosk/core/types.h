@@ -66,6 +66,8 @@ struct EdgeHistograms {
   Eigen::MatrixXd H;    ///< `#E x (5 * bins)`: row e, column `k * bins + b`; each block sums to 1
                         ///< (an edge without faces has all-zero rows and is flagged in `empty`)
   std::vector<bool> empty;  ///< `#E` true where the edge has no faces
+  Eigen::VectorXd tip_distance{};  ///< `#E` `edge_tip_distance` of the skeleton, in [0, 1]
+                                   ///< (empty when the histograms were made without a skeleton)
 };
 
 /// The family-wide result of affinity-aggregation spectral clustering.

@@ -27,6 +27,15 @@ enum class RefineFeatures {
   quartiles,  ///< 25th, 50th and 75th percentiles (`histogram_quantiles`): keep the spread
 };
 
+/// Covariates of the refinement: a coordinate along which each cluster's mean may drift.
+/// Measured (bench/ACCURACY.md, "Tip distance as a covariate"): Plier 85.8 -> 92.0 %, the Human
+/// proxy +6.6, but COSEG chairs 73.7 -> 48.0 % (a leg and the seat become one cluster with a
+/// trend), so `none` is the default.
+enum class RefineCovariate {
+  none,          ///< plain Gaussians
+  tip_distance,  ///< `EdgeHistograms::tip_distance` (`edge_tip_distance`): limbs drift tip -> torso
+};
+
 /// Parameters of `cluster_family`.
 struct ClusterParams {
   int parts = 0;             ///< C, number of parts; 0 = suggest it from the eigengap
@@ -63,6 +72,9 @@ struct ClusterParams {
   /// objective (mixture, or classification when mixture EM is off) wins, the spectral one
   /// included (bench/ACCURACY.md: Plier 69.7 -> 80.3 % with 4 starts, 81.2 % with mixture EM).
   int refine_starts = 4;
+  /// Covariate of the refinement's cluster means (`refine_clusters`); `tip_distance` needs the
+  /// histograms' `tip_distance` (filled by `edge_histograms`).
+  RefineCovariate refine_covariate = RefineCovariate::none;
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):

@@ -20,6 +20,11 @@ struct RefineClustersParams {
   int mixture_iterations = 100;
   /// Mixture EM stops when the mean log-likelihood per row gains less than this.
   double mixture_tolerance = 1e-6;
+  /// With covariates: ridge on the regression slopes, relative to a cluster's weight (covariates
+  /// in [0, 1]); a slope is shrunk by var / (var + ridge), var the covariate's variance in the
+  /// cluster. 0: plain least squares. 0.01 measured best of 0 / 0.01 / 0.03 / 0.1 on the
+  /// synthetic families (bench/ACCURACY.md).
+  double covariate_ridge = 0.01;
 };
 
 /// Per-edge mean value of each descriptor: `rows` holds one edge per row, `descriptors` blocks
@@ -59,12 +64,19 @@ Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors
 /// Labels are renumbered by first row, as `kmeans` numbers them. Deterministic: the result does
 /// not depend on the thread count.
 ///
+/// With `covariates` (`#rows x q`, q >= 1; e.g. `edge_tip_distance`), every cluster's mean is
+/// a linear function of them (weighted least squares), so a part whose descriptors drift along
+/// a known coordinate is one cluster with a trend, not an elongated cloud; clusters then need
+/// p + 1 + q rows.
+///
 /// \param features `#rows x p` (e.g. `histogram_means`), finite
 /// \param labels `#rows` initial cluster of each row, in [0, clusters)
+/// \param covariates `#rows x q` finite, or empty (q = 0: plain Gaussians)
 /// \throws InvalidInput on mismatched sizes, labels out of range, non-finite features,
 ///         clusters < 1 or bad params
 Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                                int clusters, const RefineClustersParams& params = {});
+                                int clusters, const RefineClustersParams& params = {},
+                                const Eigen::MatrixXd& covariates = {});
 
 /// A Gaussian mixture fitted by EM and the partition it gives.
 struct MixtureFit {
@@ -96,7 +108,8 @@ struct MixtureFit {
 /// \throws SolverError when a fitted covariance is not positive definite (non-finite features
 ///         are rejected before, so only on overflow)
 MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels, int clusters,
-                      const RefineClustersParams& params = {});
+                      const RefineClustersParams& params = {},
+                      const Eigen::MatrixXd& covariates = {});
 
 /// The classification log-likelihood that `refine_clusters` increases (up to a constant): sum
 /// over rows of the log density of the row's own cluster (full-covariance Gaussian fitted to the
@@ -104,6 +117,8 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
 /// Used to choose among refinements from several starts.
 /// \throws InvalidInput on mismatched sizes, clusters < 1 or regularisation <= 0
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                                     int clusters, double regularisation = 1e-3);
+                                     int clusters, double regularisation = 1e-3,
+                                     const Eigen::MatrixXd& covariates = {},
+                                     double covariate_ridge = 0.0);
 
 }  // namespace cosk

@@ -29,4 +29,16 @@ SkeletonTopology skeleton_topology(const Skeleton& skeleton);
 /// \throws InvalidInput when an edge refers to a node outside [0, #N) or is a self-loop.
 Eigen::VectorXi skeleton_branches(const Skeleton& skeleton);
 
+/// How far every edge lies from the skeleton's tips: the length of the shortest skeleton path
+/// (Euclidean edge lengths) from the edge's midpoint to the nearest leaf node, divided by the
+/// largest such distance of the skeleton, so values are in [0, 1] and invariant to scale. Edges
+/// of a component without leaves (a closed loop) get 1: as far from a tip as the skeleton goes.
+/// A skeleton without leaves at all gives 1 everywhere.
+///
+/// Why: along a limb the descriptors change steadily from its tip to the torso, so a part is a
+/// curve in descriptor space; this coordinate lets `refine_clusters` model that trend.
+/// \return `#E` values in [0, 1]
+/// \throws InvalidInput when an edge refers to a node outside [0, #N) or is a self-loop.
+Eigen::VectorXd edge_tip_distance(const Skeleton& skeleton);
+
 }  // namespace cosk
