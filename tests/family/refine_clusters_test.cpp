@@ -6,6 +6,7 @@
 #include <oneapi/tbb/global_control.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace cosk;
@@ -181,12 +182,16 @@ TEST(MixtureEm, NeverEmptiesAClusterAndIsThreadCountIndependent) {
   ASSERT_EQ(fit.labels, start.labels) << "EM would empty cluster 1 here";
   EXPECT_EQ(fit.iterations, 0);
   EXPECT_EQ(fit.log_likelihood, start.log_likelihood);
-  // a start cluster too small for a covariance (2 rows, 2 features): scored, not -infinity
+  // a start cluster too small for a covariance (2 rows, 2 features): comes back, scored
+  // -infinity so that it never beats a start the refinement can fit
   Eigen::VectorXi tiny = Eigen::VectorXi::Zero(60);
   tiny(5) = tiny(6) = 1;
   const MixtureFit small = mixture_em(x, tiny, 2);
   EXPECT_EQ(small.labels, tiny);
-  EXPECT_DOUBLE_EQ(small.log_likelihood, classification_log_likelihood(x, tiny, 2));
+  EXPECT_EQ(small.log_likelihood, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(classification_log_likelihood(x, tiny, 2), -std::numeric_limits<double>::infinity());
+  tiny(7) = 1;  // three rows: enough for a 2 x 2 covariance
+  EXPECT_TRUE(std::isfinite(classification_log_likelihood(x, tiny, 2)));
 
   Eigen::VectorXi bayes;
   const Eigen::MatrixXd y = overlapping_clouds(bayes);

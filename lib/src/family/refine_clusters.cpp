@@ -268,7 +268,7 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
   auto components = fit_components(features, design, R, params.regularisation, min_weight, params.covariate_ridge);
-  if (!components) {  // a start cluster too small for a covariance: score the partition as it is
+  if (!components) {  // a start cluster too small for a covariance: never preferred (-infinity)
     start.log_likelihood =
         classification_log_likelihood(features, labels, clusters, params.regularisation, covariates,
                                       params.covariate_ridge);
@@ -326,10 +326,15 @@ double classification_log_likelihood(const Eigen::MatrixXd& features, const Eige
     throw InvalidInput("classification_log_likelihood: a label is outside [0, " +
                        std::to_string(clusters) + ")");
   // the non-empty clusters, one-hot; each is fitted as in the refinement and its rows scored
-  std::vector<Eigen::Index> column(static_cast<size_t>(clusters), -1);
+  std::vector<Eigen::Index> column(static_cast<size_t>(clusters), -1), size(static_cast<size_t>(clusters), 0);
   Eigen::Index used = 0;
-  for (Eigen::Index r = 0; r < n; ++r)
+  for (Eigen::Index r = 0; r < n; ++r) {
+    ++size[static_cast<size_t>(labels(r))];
     if (Eigen::Index& c = column[static_cast<size_t>(labels(r))]; c < 0) c = used++;
+  }
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates);
+  if (std::any_of(size.begin(), size.end(), [&](Eigen::Index k) { return k > 0 && k < min_rows; }))
+    return -std::numeric_limits<double>::infinity();
   Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, used);
   for (Eigen::Index r = 0; r < n; ++r) one_hot(r, column[static_cast<size_t>(labels(r))]) = 1.0;
   const Eigen::MatrixXd design = design_matrix(covariates, n);

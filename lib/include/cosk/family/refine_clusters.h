@@ -16,7 +16,10 @@ struct RefineClustersParams {
   double regularisation = 1e-3;  ///< added to each covariance diagonal (features in [0, 1])
   /// Iterations (E steps) of (soft) mixture EM after the classification EM, at most
   /// (`mixture_em`); 0 keeps the classification-EM partition. Measured: 2-61 on the families
-  /// of bench/ACCURACY.md; the cap bounds the cost at 100k edges (about 0.5 s per iteration).
+  /// of bench/ACCURACY.md with the mean features; with the quartiles most starts stop after
+  /// the first E step (the regularised M step lowers the likelihood at once), so the mixture
+  /// step is then one soft reassignment of the classification-EM fit. The cap bounds the cost
+  /// at 100k edges (about 0.5 s per iteration).
   int mixture_iterations = 100;
   /// Mixture EM stops when the mean log-likelihood per row gains less than this.
   double mixture_tolerance = 1e-6;
@@ -101,9 +104,9 @@ struct MixtureFit {
 /// The start partition comes back (with `iterations` = 0) when `mixture_iterations` is 0 or the
 /// fitted mixture would leave a component with fewer most-probable rows than the feature
 /// dimension + 1 (no cluster vanishes); its score is then the likelihood of the mixture fitted
-/// to it, or, when a start cluster is itself too small for a covariance, its
-/// `classification_log_likelihood` (a lower bound of a mixture likelihood, so such starts stay
-/// comparable). Deterministic: the same values at any thread count.
+/// to it, or, when a start cluster is itself too small for a covariance, -infinity (see
+/// `classification_log_likelihood`): such a start is never preferred to one the refinement can
+/// fit. Deterministic: the same values at any thread count.
 /// \throws InvalidInput like `refine_clusters`
 /// \throws SolverError when a fitted covariance is not positive definite (non-finite features
 ///         are rejected before, so only on overflow)
@@ -115,6 +118,11 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
 /// over rows of the log density of the row's own cluster (full-covariance Gaussian fitted to the
 /// cluster + `regularisation` I, prior = its share of the rows); empty clusters add nothing.
 /// Used to choose among refinements from several starts.
+///
+/// A non-empty cluster with fewer rows than a covariance needs (p + 1 + q) gives -infinity: its
+/// covariance would be the regularisation alone, whose tiny determinant inflates the score (on
+/// the FourLeg proxy a k-means start with a 7-edge cluster in 15 dimensions outscored every
+/// refined partition by 26,000 and came back unrefined).
 /// \throws InvalidInput on mismatched sizes, clusters < 1 or regularisation <= 0
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
                                      int clusters, double regularisation = 1e-3,
