@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <set>
 
 using namespace cosk;
@@ -139,10 +140,16 @@ TEST(ClusterFamily, OverClusteringMergesBackToCPartsWithEveryLinkage) {
 // The tip-distance covariate needs the histograms' tip distances (`edge_histograms` fills them;
 // hand-made histograms may not have them): a clear error, not a silent plain refinement.
 TEST(ClusterFamily, TipDistanceCovariateNeedsTipDistances) {
-  test::PlantedFamily fam = test::make_planted_family({.shapes = 4, .edges_per_shape = 30, .parts = 3});
+  test::PlantedFamily fam = test::make_planted_family(
+      {.shapes = 4, .edges_per_shape = 30, .parts = 3, .empty_fraction = 0.1});
   const ClusterParams tip{.parts = 3, .refine_covariate = RefineCovariate::tip_distance};
   EXPECT_THROW(cluster_family(fam.shapes, tip), InvalidInput);
-  for (EdgeHistograms& h : fam.shapes) h.tip_distance = Eigen::VectorXd::LinSpaced(h.H.rows(), 0.0, 1.0);
+  // edges without faces take no part: their (here non-finite) tip distance is never read
+  for (EdgeHistograms& h : fam.shapes) {
+    h.tip_distance = Eigen::VectorXd::LinSpaced(h.H.rows(), 0.0, 1.0);
+    for (Eigen::Index e = 0; e < h.H.rows(); ++e)
+      if (h.empty[static_cast<size_t>(e)]) h.tip_distance(e) = std::nan("");
+  }
   const FamilyClustering fc = cluster_family(fam.shapes, tip);
   EXPECT_EQ(fc.parts, 3);
   EXPECT_GE(family_purity(fc, fam, 3), 0.9);

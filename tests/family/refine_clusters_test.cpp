@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace cosk;
 
@@ -192,6 +193,10 @@ TEST(MixtureEm, NeverEmptiesAClusterAndIsThreadCountIndependent) {
   EXPECT_EQ(classification_log_likelihood(x, tiny, 2), -std::numeric_limits<double>::infinity());
   tiny(7) = 1;  // three rows: enough for a 2 x 2 covariance
   EXPECT_TRUE(std::isfinite(classification_log_likelihood(x, tiny, 2)));
+  // an empty start cluster: the same
+  const MixtureFit empty = mixture_em(x, Eigen::VectorXi::Zero(60), 2);
+  EXPECT_EQ(empty.labels, Eigen::VectorXi::Zero(60));
+  EXPECT_EQ(empty.log_likelihood, -std::numeric_limits<double>::infinity());
 
   Eigen::VectorXi bayes;
   const Eigen::MatrixXd y = overlapping_clouds(bayes);
@@ -291,8 +296,8 @@ TEST(RefineClusters, CovariatesSeparateCloudsThatDriftApart) {
   const Eigen::VectorXi without = refine_clusters(x, start, 2);
   EXPECT_LT(agreement(mixture_em(x, without, 2).labels, truth), 0.8);
   // the likelihood with the covariate scores the true partition above the flipped start
-  EXPECT_GT(classification_log_likelihood(x, truth, 2, 1e-3, t),
-            classification_log_likelihood(x, start, 2, 1e-3, t));
+  EXPECT_GT(classification_log_likelihood(x, truth, 2, plain_ls, t),
+            classification_log_likelihood(x, start, 2, plain_ls, t));
   // the default ridge shrinks the slopes a little and still separates them
   EXPECT_GT(agreement(refine_clusters(x, start, 2, {}, t), truth), 0.95);
 }
@@ -305,7 +310,7 @@ TEST(RefineClusters, NoCovariateColumnsMeansPlainGaussians) {
   const Eigen::VectorXi start = with_flips(bayes, 4);
   EXPECT_EQ(refine_clusters(x, start, 2, {}, none), refine_clusters(x, start, 2));
   EXPECT_EQ(mixture_em(x, start, 2, {}, none).log_likelihood, mixture_em(x, start, 2).log_likelihood);
-  EXPECT_EQ(classification_log_likelihood(x, start, 2, 1e-3, none),
+  EXPECT_EQ(classification_log_likelihood(x, start, 2, {}, none),
             classification_log_likelihood(x, start, 2));
 }
 
@@ -319,6 +324,33 @@ TEST(RefineClusters, RejectsBadCovariates) {
   EXPECT_THROW(refine_clusters(x, labels, 1, {}, nan), InvalidInput);
   EXPECT_THROW(refine_clusters(x, labels, 1, {.covariate_ridge = -1.0}, Eigen::MatrixXd::Zero(20, 1)),
                InvalidInput);
-  EXPECT_THROW(classification_log_likelihood(x, labels, 1, 1e-3, Eigen::MatrixXd::Zero(19, 1)),
+  EXPECT_THROW(classification_log_likelihood(x, labels, 1, {}, Eigen::MatrixXd::Zero(19, 1)),
                InvalidInput);
+}
+
+// The classification log-likelihood written out: per cluster, its rows' Gaussian log densities
+// (mean, covariance + regularisation I, prior = share), -p/2 log(2 pi) per row included, so it
+// is on the scale of the mixture log-likelihood it is compared with.
+TEST(RefineClusters, ClassificationLikelihoodIsTheSumOfOwnClusterLogDensities) {
+  Eigen::VectorXi bayes;
+  const Eigen::MatrixXd x = overlapping_clouds(bayes);
+  const double reg = 1e-3;
+  double expected = 0.0;
+  for (int c = 0; c < 2; ++c) {
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index r = 0; r < x.rows(); ++r)
+      if (bayes(r) == c) rows.push_back(r);
+    const Eigen::MatrixXd xc = x(rows, Eigen::all);
+    const Eigen::RowVectorXd mean = xc.colwise().mean();
+    const Eigen::MatrixXd d = xc.rowwise() - mean;
+    const Eigen::MatrixXd cov = d.transpose() * d / static_cast<double>(rows.size()) +
+                                reg * Eigen::MatrixXd::Identity(2, 2);
+    const Eigen::MatrixXd inverse = cov.inverse();
+    const double prior = static_cast<double>(rows.size()) / static_cast<double>(x.rows());
+    for (Eigen::Index i = 0; i < d.rows(); ++i)
+      expected += std::log(prior) - std::log(2.0 * 3.14159265358979323846) -
+                  0.5 * std::log(cov.determinant()) - 0.5 * d.row(i) * inverse * d.row(i).transpose();
+  }
+  EXPECT_NEAR(classification_log_likelihood(x, bayes, 2, {.regularisation = reg}), expected,
+              1e-9 * std::abs(expected));
 }

@@ -10,11 +10,11 @@ using namespace cosk;
 namespace {
 
 // A "T": a stem of two unit edges from the leaf (0,0,0) up to the junction (0,2,0), and two arms
-// of one unit edge each to the leaves (-1,2,0) and (1,2,0).
+// to the leaves (-1,2,0) (length 1) and (3,2,0) (length 3): path lengths, not edge counts.
 Skeleton t_skeleton() {
   Skeleton s;
   s.nodes.resize(5, 3);
-  s.nodes << 0, 0, 0,  0, 1, 0,  0, 2, 0,  -1, 2, 0,  1, 2, 0;
+  s.nodes << 0, 0, 0,  0, 1, 0,  0, 2, 0,  -1, 2, 0,  3, 2, 0;
   s.edges.resize(4, 2);
   s.edges << 0, 1,  1, 2,  2, 3,  2, 4;
   return s;
@@ -26,12 +26,13 @@ Skeleton t_skeleton() {
 TEST(EdgeTipDistance, MidpointDistanceToTheNearestLeafOverTheLargest) {
   const Eigen::VectorXd t = edge_tip_distance(t_skeleton());
   ASSERT_EQ(t.size(), 4);
-  // midpoints: stem 0.5 and 1.5 from the bottom leaf (the junction is 1 from the arm tips, so
-  // the upper stem edge's midpoint is min(1.5, 1 + 0.5) = 1.5); arms 0.5 from their tips
+  // midpoints: the lower stem edge 0.5 from the bottom leaf; the upper one 1.5 (through the
+  // bottom leaf, or the junction 1 from the short arm's tip); the short arm 0.5 from its tip; the
+  // long arm 1.5 from its own tip (through the junction it would be 1 + 1.5)
   EXPECT_DOUBLE_EQ(t(0), 0.5 / 1.5);
   EXPECT_DOUBLE_EQ(t(1), 1.0);
   EXPECT_DOUBLE_EQ(t(2), 0.5 / 1.5);
-  EXPECT_DOUBLE_EQ(t(3), 0.5 / 1.5);
+  EXPECT_DOUBLE_EQ(t(3), 1.0);
 }
 
 TEST(EdgeTipDistance, InvariantToScaleAndTranslation) {

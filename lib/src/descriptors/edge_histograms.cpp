@@ -56,7 +56,11 @@ EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,
   out.bins = bins;
   out.H = Eigen::MatrixXd::Zero(ne, descriptor_count * bins);
   out.empty.assign(static_cast<size_t>(ne), false);
-  out.tip_distance = edge_tip_distance(skeleton);
+  try {
+    out.tip_distance = edge_tip_distance(skeleton);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(with_context(name, std::string("edge histograms: ") + e.what()));
+  }
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int e = skeleton.face_to_edge(f);
     const double w = edge_area(e) > 0 ? area(f) : 1.0;

@@ -198,8 +198,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
     const auto refine_from = [&](const Eigen::VectorXi& start) -> std::pair<Eigen::VectorXi, double> {
       Eigen::VectorXi labels = refine_clusters(features, start, C, params.refinement, covariates);
       if (params.refinement.mixture_iterations == 0)
-        return {labels, classification_log_likelihood(features, labels, C, params.refinement.regularisation,
-                                                      covariates, params.refinement.covariate_ridge)};
+        return {labels, classification_log_likelihood(features, labels, C, params.refinement, covariates)};
       MixtureFit mixture = mixture_em(features, labels, C, params.refinement, covariates);
       return {std::move(mixture.labels), mixture.log_likelihood};
     };

@@ -130,8 +130,7 @@ Eigen::MatrixXd regression_coefficients(const Eigen::MatrixXd& features, const E
   centred.rightCols(q) = design.rightCols(q).rowwise() - centre;
   const Eigen::MatrixXd weighted = centred.array().colwise() * r.array();
   Eigen::MatrixXd normal = weighted.transpose() * centred;
-  normal.diagonal().array() += 1e-9 * w;  // a covariate constant in the cluster: slope 0
-  normal.diagonal().tail(q).array() += ridge * w;
+  normal.diagonal().tail(q).array() += (1e-9 + ridge) * w;  // a covariate constant in the cluster: slope 0
   Eigen::MatrixXd b = normal.ldlt().solve(weighted.transpose() * features);
   b.row(0) -= centre * b.bottomRows(q);
   return b;
@@ -176,6 +175,11 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
   for (char f : failed)
     if (f) throw SolverError("refine_clusters: a cluster covariance is not positive definite");
   return out;
+}
+
+/// -p/2 log(2 pi) of a p-dimensional Gaussian density, per row.
+double half_log_2pi(Eigen::Index p) {
+  return 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
 }
 
 /// Rows needed by a cluster for its covariance (and regression): p + 1 + q.
@@ -262,16 +266,14 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   const Eigen::MatrixXd design = design_matrix(covariates, n);
   const Eigen::Index min_rows = min_cluster_rows(features, covariates);
   const double min_weight = static_cast<double>(min_rows);
-  const double log_2pi_term = 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
+  const double log_2pi_term = half_log_2pi(p);
 
   MixtureFit start{.labels = renumber_by_first_row(labels, clusters)};
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
   auto components = fit_components(features, design, R, params.regularisation, min_weight, params.covariate_ridge);
-  if (!components) {  // a start cluster too small for a covariance: never preferred (-infinity)
-    start.log_likelihood =
-        classification_log_likelihood(features, labels, clusters, params.regularisation, covariates,
-                                      params.covariate_ridge);
+  if (!components) {  // a start cluster empty or too small for a covariance: never preferred
+    start.log_likelihood = -std::numeric_limits<double>::infinity();
     return start;
   }
   // E step: responsibilities (by log-sum-exp) into `resp`; returns the mixture log-likelihood.
@@ -315,16 +317,10 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
 }
 
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                                     int clusters, double regularisation,
-                                     const Eigen::MatrixXd& covariates, double covariate_ridge) {
-  if (labels.size() != features.rows() || clusters < 1 || !(regularisation > 0) ||
-      (covariates.cols() > 0 && covariates.rows() != features.rows()))
-    throw InvalidInput("classification_log_likelihood: labels, covariates and rows differ, "
-                       "clusters < 1 or regularisation <= 0");
+                                     int clusters, const RefineClustersParams& params,
+                                     const Eigen::MatrixXd& covariates) {
+  check_refine_inputs("classification_log_likelihood", features, labels, clusters, params, covariates);
   const Eigen::Index n = features.rows();
-  if (n > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= clusters))
-    throw InvalidInput("classification_log_likelihood: a label is outside [0, " +
-                       std::to_string(clusters) + ")");
   // the non-empty clusters, one-hot; each is fitted as in the refinement and its rows scored
   std::vector<Eigen::Index> column(static_cast<size_t>(clusters), -1), size(static_cast<size_t>(clusters), 0);
   Eigen::Index used = 0;
@@ -335,15 +331,16 @@ double classification_log_likelihood(const Eigen::MatrixXd& features, const Eige
   const Eigen::Index min_rows = min_cluster_rows(features, covariates);
   if (std::any_of(size.begin(), size.end(), [&](Eigen::Index k) { return k > 0 && k < min_rows; }))
     return -std::numeric_limits<double>::infinity();
+  if (n == 0) return 0.0;
   Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, used);
   for (Eigen::Index r = 0; r < n; ++r) one_hot(r, column[static_cast<size_t>(labels(r))]) = 1.0;
   const Eigen::MatrixXd design = design_matrix(covariates, n);
-  const auto components = fit_components(features, design, one_hot, regularisation, 1.0, covariate_ridge);
-  if (!components) return 0.0;  // no rows
+  const auto components =
+      fit_components(features, design, one_hot, params.regularisation, 1.0, params.covariate_ridge);
   const Eigen::MatrixXd ll = log_weighted_densities(*components, features, design);
   double total = 0.0;
   for (Eigen::Index r = 0; r < n; ++r) total += ll(r, column[static_cast<size_t>(labels(r))]);
-  return total;
+  return total - static_cast<double>(n) * half_log_2pi(features.cols());
 }
 
 }  // namespace cosk

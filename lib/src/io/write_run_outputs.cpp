@@ -58,6 +58,8 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                                  params.cluster.refine_covariate == RefineCovariate::tip_distance
                              ? "tip_distance"
                              : "none"}};
+  if (params.cluster.refine && params.cluster.refine_covariate != RefineCovariate::none)
+    json["parameters"]["covariate_ridge"] = params.cluster.refinement.covariate_ridge;
   json["parts"] = result.clustering.parts;
   json["parts_suggested"] = result.clustering.parts_suggested;
   json["aasc_iterations"] = result.clustering.iterations;

@@ -2,6 +2,7 @@
 
 #include <cosk/core/errors.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>

@@ -29,9 +29,10 @@ struct HistogramParams {
 /// \param mesh the mesh the descriptors and feature transform refer to
 /// \param skeleton its skeleton, `face_to_edge` (`#F`, values in [0, #E)) filled
 /// \param descriptors `#F x 5` normalised descriptors, values in [0, 1]
-/// \return `#E x (5 * bins)` histograms and the `#E` empty flags
+/// \return `#E x (5 * bins)` histograms, the `#E` empty flags and the `#E`
+///         `edge_tip_distance` of the skeleton
 /// \throws InvalidInput on mismatched sizes, an unmapped face, a value outside [0, 1] or NaN,
-///         or bins outside [1, 10000]
+///         bins outside [1, 10000], or a skeleton edge that is a self-loop or names a missing node
 EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,
                                const FaceDescriptors& descriptors,
                                const HistogramParams& params = {});

@@ -24,9 +24,10 @@ struct RefineClustersParams {
   /// Mixture EM stops when the mean log-likelihood per row gains less than this.
   double mixture_tolerance = 1e-6;
   /// With covariates: ridge on the regression slopes, relative to a cluster's weight (covariates
-  /// in [0, 1]); a slope is shrunk by var / (var + ridge), var the covariate's variance in the
-  /// cluster. 0: plain least squares. 0.01 measured best of 0 / 0.01 / 0.03 / 0.1 on the
-  /// synthetic families (bench/ACCURACY.md).
+  /// in [0, 1]); with one covariate its slope is shrunk by var / (var + ridge), var the
+  /// covariate's variance in the cluster. 0: plain least squares. 0.01 (bench/ACCURACY.md,
+  /// ridge 0 / 0.01 / 0.03 / 0.1): Plier 93.1 / 92.0 / 85.5 / 84.9 %, the synthetic families'
+  /// mean over four seeds 79.1 / 81.6 / 81.6 / -.
   double covariate_ridge = 0.01;
 };
 
@@ -63,7 +64,8 @@ Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors
 /// accuracy up on every family tried.
 ///
 /// A cluster never vanishes: when an update would leave a cluster with fewer rows than the
-/// feature dimension + 1 (too few for a covariance), refinement stops at the last partition.
+/// feature dimension + 1 + q (too few for a covariance and its regression), refinement stops at
+/// the last partition.
 /// Labels are renumbered by first row, as `kmeans` numbers them. Deterministic: the result does
 /// not depend on the thread count.
 ///
@@ -103,10 +105,10 @@ struct MixtureFit {
 ///
 /// The start partition comes back (with `iterations` = 0) when `mixture_iterations` is 0 or the
 /// fitted mixture would leave a component with fewer most-probable rows than the feature
-/// dimension + 1 (no cluster vanishes); its score is then the likelihood of the mixture fitted
-/// to it, or, when a start cluster is itself too small for a covariance, -infinity (see
-/// `classification_log_likelihood`): such a start is never preferred to one the refinement can
-/// fit. Deterministic: the same values at any thread count.
+/// dimension + 1 + q (no cluster vanishes); its score is then the likelihood of the mixture
+/// fitted to it, or, when a start cluster is itself empty or too small for a covariance,
+/// -infinity: such a start is never preferred to one the refinement can fit. Deterministic: the
+/// same values at any thread count.
 /// \throws InvalidInput like `refine_clusters`
 /// \throws SolverError when a fitted covariance is not positive definite (non-finite features
 ///         are rejected before, so only on overflow)
@@ -114,19 +116,18 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
                       const RefineClustersParams& params = {},
                       const Eigen::MatrixXd& covariates = {});
 
-/// The classification log-likelihood that `refine_clusters` increases (up to a constant): sum
-/// over rows of the log density of the row's own cluster (full-covariance Gaussian fitted to the
-/// cluster + `regularisation` I, prior = its share of the rows); empty clusters add nothing.
-/// Used to choose among refinements from several starts.
+/// The classification log-likelihood that `refine_clusters` increases: sum over rows of the log
+/// density of the row's own cluster (full-covariance Gaussian fitted to the cluster +
+/// `regularisation` I, or with covariates its regression, prior = its share of the rows), on
+/// the same scale as `MixtureFit::log_likelihood` (the -p/2 log(2 pi) per row included); empty
+/// clusters add nothing. Used to choose among refinements from several starts.
 ///
-/// A non-empty cluster with fewer rows than a covariance needs (p + 1 + q) gives -infinity: its
-/// covariance would be the regularisation alone, whose tiny determinant inflates the score (on
-/// the FourLeg proxy a k-means start with a 7-edge cluster in 15 dimensions outscored every
-/// refined partition by 26,000 and came back unrefined).
-/// \throws InvalidInput on mismatched sizes, clusters < 1 or regularisation <= 0
+/// A non-empty cluster with fewer rows than its covariance and regression need (p + 1 + q) gives
+/// -infinity: its covariance would be degenerate, held up by the regularisation only, so the
+/// partition is not comparable with the ones the refinement fits.
+/// \throws InvalidInput like `refine_clusters`
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
-                                     int clusters, double regularisation = 1e-3,
-                                     const Eigen::MatrixXd& covariates = {},
-                                     double covariate_ridge = 0.0);
+                                     int clusters, const RefineClustersParams& params = {},
+                                     const Eigen::MatrixXd& covariates = {});
 
 }  // namespace cosk

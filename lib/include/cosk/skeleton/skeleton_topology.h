@@ -33,7 +33,7 @@ Eigen::VectorXi skeleton_branches(const Skeleton& skeleton);
 /// (Euclidean edge lengths) from the edge's midpoint to the nearest leaf node, divided by the
 /// largest such distance of the skeleton, so values are in [0, 1] and invariant to scale. Edges
 /// of a component without leaves (a closed loop) get 1: as far from a tip as the skeleton goes.
-/// A skeleton without leaves at all gives 1 everywhere.
+/// A skeleton without leaves at all (or whose edges all have length 0) gives 1 everywhere.
 ///
 /// Why: along a limb the descriptors change steadily from its tip to the torso, so a part is a
 /// curve in descriptor space; this coordinate lets `refine_clusters` model that trend.
