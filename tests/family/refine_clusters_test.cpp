@@ -302,6 +302,34 @@ TEST(RefineClusters, CovariatesSeparateCloudsThatDriftApart) {
   EXPECT_GT(agreement(refine_clusters(x, start, 2, {}, t), truth), 0.95);
 }
 
+// With covariates the result does not depend on the thread count either; a covariate that is
+// constant inside a cluster gets slope 0 and leaves that cluster a plain Gaussian.
+TEST(RefineClusters, CovariatesAreThreadCountIndependentAndAConstantCovariateIsHarmless) {
+  Eigen::VectorXi truth;
+  Eigen::MatrixXd t;
+  const Eigen::MatrixXd x = drifting_clouds(150, truth, t);
+  const Eigen::VectorXi start = with_flips(truth, 5);
+  MixtureFit one, two;
+  {
+    oneapi::tbb::global_control c(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+    one = mixture_em(x, refine_clusters(x, start, 2, {}, t), 2, {}, t);
+  }
+  {
+    oneapi::tbb::global_control c(oneapi::tbb::global_control::max_allowed_parallelism, 2);
+    two = mixture_em(x, refine_clusters(x, start, 2, {}, t), 2, {}, t);
+  }
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(one.log_likelihood, two.log_likelihood);
+
+  Eigen::VectorXi bayes;
+  const Eigen::MatrixXd y = overlapping_clouds(bayes);
+  const Eigen::MatrixXd constant = Eigen::MatrixXd::Constant(y.rows(), 1, 0.5);
+  const RefineClustersParams plain_ls{.covariate_ridge = 0.0};
+  EXPECT_NEAR(classification_log_likelihood(y, bayes, 2, plain_ls, constant),
+              classification_log_likelihood(y, bayes, 2), 1e-6);
+  EXPECT_EQ(refine_clusters(y, bayes, 2, plain_ls, constant), refine_clusters(y, bayes, 2));
+}
+
 // Zero covariate columns are no covariates: the same partitions and scores.
 TEST(RefineClusters, NoCovariateColumnsMeansPlainGaussians) {
   Eigen::VectorXi bayes;
