@@ -142,7 +142,7 @@ Eigen::MatrixXd regression_coefficients(const Eigen::MatrixXd& features, const E
 std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& features,
                                                      const Eigen::MatrixXd& design,
                                                      const Eigen::MatrixXd& R, double regularisation,
-                                                     double min_weight, double ridge = 0.0) {
+                                                     double min_weight, double ridge) {
   const Eigen::Index n = features.rows();
   const Eigen::VectorXd weight = R.colwise().sum().transpose();
   for (Eigen::Index c = 0; c < R.cols(); ++c)
