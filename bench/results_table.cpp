@@ -3,6 +3,7 @@
 //   cosk_results [--data DIR] [--work DIR] [--families a,b,...] [--max-shapes N]
 //                [--method mcf|contraction] [--kernel squared|paper_linear|local_scaling]
 //                [--ablation [--only PREFIX]] [--diagnose] [--synth-count N] [--synth-seed S]
+//                [--synth-variation V]
 //
 // Families: plier (PSB Plier + labelled-PSB labels, C = 3), quadruped (synthetic, C = 5),
 // humanoid (synthetic, C = 4), chairs (COSEG partial chairs, consistent gt, C = #gt labels),
@@ -101,11 +102,12 @@ bool prepare(Shape& shape, const Mesh& input, const PipelineParams& params, cons
   }
 }
 
-Family load_synth(SynthFamily which, int count, std::uint64_t seed, const PipelineParams& params) {
+Family load_synth(SynthFamily which, int count, std::uint64_t seed, double variation,
+                  const PipelineParams& params) {
   const PipelineSteps steps = default_pipeline_steps(params);
   Family fam;
   fam.name = std::string(to_string(which));
-  const std::vector<SynthShape> members = synth_family({.family = which, .count = count, .seed = seed});
+  const std::vector<SynthShape> members = synth_family({.family = which, .count = count, .seed = seed, .variation = variation});
   fam.parts = static_cast<int>(members.front().part_names.size());
   for (const SynthShape& m : members) {
     Shape s;
@@ -359,6 +361,9 @@ void diagnose(const Family& fam, const PipelineParams& params) {
       for (int t = 0; t < truth_labels; ++t) std::printf(" %.3f", table(c, t));
       std::printf("\n");
     }
+    // purity (issue 5's test measure): area share of each cluster's majority truth label
+    std::printf("%-12s cluster purity (area): %.3f\n", fam.name.c_str(),
+                table.rowwise().maxCoeff().sum() / std::max(table.sum(), 1e-300));
   }
   const int bins = static_cast<int>(rows.front().cdf.size() / descriptor_count);
   for (int k = 0; k <= descriptor_count; ++k) {  // k == 5: sum of the five EMDs
@@ -480,6 +485,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> families = {"Plier", "quadruped", "humanoid", "chairs"};
   int max_shapes = 0, synth_count = 6;
   std::uint64_t synth_seed = 7;
+  double synth_variation = 1.0;  // SynthFamilyParams::variation
   bool ablation = false, diagnostics = false;
   std::string only;  // run only the ablation variants whose name starts with this
   PipelineParams base;
@@ -498,6 +504,7 @@ int main(int argc, char** argv) {
     else if (a == "--max-shapes") max_shapes = std::stoi(next());
     else if (a == "--synth-count") synth_count = std::stoi(next());
     else if (a == "--synth-seed") synth_seed = std::stoull(next());
+    else if (a == "--synth-variation") synth_variation = std::stod(next());
     else if (a == "--ablation") ablation = true;
     else if (a == "--diagnose") diagnostics = true;
     else if (a == "--kernel") {
@@ -511,7 +518,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: cosk_results [--data DIR] [--work DIR] [--families a,b] "
-                   "[--max-shapes N] [--synth-count N] [--synth-seed S] [--method mcf|contraction] [--kernel K] [--ablation [--only PREFIX]] "
+                   "[--max-shapes N] [--synth-count N] [--synth-seed S] [--synth-variation V] [--method mcf|contraction] [--kernel K] [--ablation [--only PREFIX]] "
                    "[--diagnose]\n");
       return 2;
     }
@@ -522,7 +529,8 @@ int main(int argc, char** argv) {
     try {
       Family fam;
       if (name == "quadruped" || name == "humanoid") {
-        fam = load_synth(*synth_family_from_string(name), synth_count, synth_seed, base);
+        fam = load_synth(*synth_family_from_string(name), synth_count, synth_seed, synth_variation,
+                         base);
       } else if (name == "chairs") {
         fam = load_coseg(name, data, work, max_shapes, base);
       } else {
