@@ -446,6 +446,14 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (int k = 0; k < descriptor_count; ++k)
     v.emplace_back(std::string("refine without ") + descriptor_names[k],
                    [k](P& p) { p.cluster.refine_descriptor[static_cast<size_t>(k)] = false; });
+  v.emplace_back("refine without agd+gb", [](P& p) {
+    p.cluster.refine_descriptor[static_cast<size_t>(Descriptor::agd)] = false;
+    p.cluster.refine_descriptor[static_cast<size_t>(Descriptor::gb)] = false;
+  });
+  v.emplace_back("without agd+gb", [](P& p) {
+    p.cluster.use_descriptor[static_cast<size_t>(Descriptor::agd)] = false;
+    p.cluster.use_descriptor[static_cast<size_t>(Descriptor::gb)] = false;
+  });
   v.emplace_back("gb=lowest_along_axis",
                  [](P& p) { p.descriptors.gb.mode = BaseMode::lowest_along_axis; });
   for (double f : {0.05, 0.1, 0.2})
