@@ -467,6 +467,11 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
   for (double f : {0.05, 0.1, 0.25})
     v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.contact_band = f; });
+  for (double f : {0.05, 0.1})
+    v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4) + " + tip covariate", [f](P& p) {
+      p.descriptors.gb.contact_band = f;
+      p.cluster.refine_covariate = RefineCovariate::tip_distance;
+    });
   v.emplace_back("sc=peak", [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::peak; });
   v.emplace_back("sc=mean_cosine",
                  [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::mean_cosine; });
