@@ -364,6 +364,10 @@ void diagnose(const Family& fam, const PipelineParams& params) {
     // purity (issue 5's test measure): area share of each cluster's majority truth label
     std::printf("%-12s cluster purity (area): %.3f\n", fam.name.c_str(),
                 table.rowwise().maxCoeff().sum() / std::max(table.sum(), 1e-300));
+    int cyclic = 0;
+    for (const EdgeHistograms& h : hist) cyclic += h.skeleton_cycles > 0 ? 1 : 0;
+    std::printf("%-12s skeletons with a cycle: %d of %zu; tip covariate %s\n", fam.name.c_str(),
+                cyclic, n, cl.tip_covariate ? "used" : "not used");
   }
   const int bins = static_cast<int>(rows.front().cdf.size() / descriptor_count);
   for (int k = 0; k <= descriptor_count; ++k) {  // k == 5: sum of the five EMDs
@@ -464,14 +468,15 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.refine_covariate = RefineCovariate::tip_distance;
       p.cluster.refinement.covariate_ridge = ridge;
     });
-  for (double f : {0.05, 0.1, 0.25})
+  v.emplace_back("refine covariate=none", [](P& p) { p.cluster.refine_covariate = RefineCovariate::none; });
+  v.emplace_back("refine covariate=tip", [](P& p) { p.cluster.refine_covariate = RefineCovariate::tip_distance; });
+  v.emplace_back("gb=contacts 0.00 + covariate none", [](P& p) {  // the defaults before 2026-12-22e
+    p.descriptors.gb.contact_band = 0.0;
+    p.cluster.refine_covariate = RefineCovariate::none;
+  });
+  for (double f : {0.0, 0.05, 0.25})
     v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4),
                    [f](P& p) { p.descriptors.gb.contact_band = f; });
-  for (double f : {0.05, 0.1})
-    v.emplace_back("gb=contacts " + std::to_string(f).substr(0, 4) + " + tip covariate", [f](P& p) {
-      p.descriptors.gb.contact_band = f;
-      p.cluster.refine_covariate = RefineCovariate::tip_distance;
-    });
   v.emplace_back("sc=peak", [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::peak; });
   v.emplace_back("sc=mean_cosine",
                  [](P& p) { p.descriptors.sc.reduction = ShapeContextReduction::mean_cosine; });

@@ -54,7 +54,7 @@ struct RunOptions {
   double branch_context = 0.0;
   std::string up = "y";  // up axis of the family, for the geodesic-distance-to-base descriptor
   bool no_refine = false;  // the paper's plain AASC + k-means, without refine_clusters
-  std::string refine_covariate = "none";  // none | tip (RefineCovariate)
+  std::string refine_covariate = "auto";  // auto | none | tip (RefineCovariate)
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
@@ -285,8 +285,9 @@ int run(const RunOptions& options) {
     params.descriptors.gb.axis = Vec3::Unit(axis) * (options.up.front() == '-' ? -1.0 : 1.0);
   }
   params.cluster.refine = !options.no_refine;
-  params.cluster.refine_covariate =
-      options.refine_covariate == "tip" ? RefineCovariate::tip_distance : RefineCovariate::none;
+  params.cluster.refine_covariate = options.refine_covariate == "tip"    ? RefineCovariate::tip_distance
+                                    : options.refine_covariate == "none" ? RefineCovariate::none
+                                                                         : RefineCovariate::automatic;
   params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
@@ -380,9 +381,10 @@ void register_run(CLI::App& app, Action& selected) {
                 "the clusters (refine_clusters, bench/ACCURACY.md)");
   sub->add_option("--refine-covariate", options->refine_covariate,
                   "'tip': the refinement's cluster means drift with each edge's skeleton distance "
-                  "to the nearest tip (limb-like families: Plier 92 %, but chairs lose 25 points; "
-                  "bench/ACCURACY.md)")
-      ->check(CLI::IsMember({"none", "tip"}))
+                  "to the nearest tip (limbs); 'auto': tip when at most a quarter of the "
+                  "skeletons have a loop (chair frames: there a leg and the seat would merge); "
+                  "'none': plain Gaussians (bench/ACCURACY.md)")
+      ->check(CLI::IsMember({"auto", "none", "tip"}))
       ->capture_default_str();
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")

@@ -82,6 +82,7 @@ class Reader {
   }
   void take(void* out, size_t size) {
     if (offset_ + size > size_) throw SolverError("MPI: truncated message");
+    if (size == 0) return;  // (an empty Eigen vector's data() may be null)
     std::memcpy(out, data_ + offset_, size);
     offset_ += size;
   }
@@ -105,6 +106,9 @@ void put_histograms(Buffer& b, const EdgeHistograms& h) {
   b.put_bytes(h.H.data(), sizeof(double) * static_cast<size_t>(h.H.size()));
   b.put<std::int64_t>(static_cast<std::int64_t>(h.empty.size()));
   for (bool e : h.empty) b.put<char>(e ? 1 : 0);
+  b.put<std::int64_t>(h.tip_distance.size());
+  b.put_bytes(h.tip_distance.data(), sizeof(double) * static_cast<size_t>(h.tip_distance.size()));
+  b.put<int>(h.skeleton_cycles);
 }
 
 EdgeHistograms get_histograms(Reader& r) {
@@ -115,6 +119,9 @@ EdgeHistograms get_histograms(Reader& r) {
   r.take(h.H.data(), sizeof(double) * static_cast<size_t>(h.H.size()));
   h.empty.resize(static_cast<size_t>(r.get<std::int64_t>()));
   for (size_t i = 0; i < h.empty.size(); ++i) h.empty[i] = r.get<char>() != 0;
+  h.tip_distance.resize(r.get<std::int64_t>());
+  r.take(h.tip_distance.data(), sizeof(double) * static_cast<size_t>(h.tip_distance.size()));
+  h.skeleton_cycles = r.get<int>();
   return h;
 }
 
@@ -206,6 +213,7 @@ FamilyClustering distributed_cluster(
       reply.put<int>(clustering.parts);
       reply.put<int>(clustering.iterations);
       reply.put<char>(clustering.parts_suggested ? 1 : 0);
+      reply.put<char>(clustering.tip_covariate ? 1 : 0);
       reply.put<std::int64_t>(static_cast<std::int64_t>(names_of_rank[static_cast<size_t>(r)].size()));
       for (const std::string& name : names_of_rank[static_cast<size_t>(r)]) {
         const Eigen::VectorXi& labels = error.empty() ? clustering.edge_labels[id[name]] : Eigen::VectorXi();
@@ -225,6 +233,7 @@ FamilyClustering distributed_cluster(
   clustering.parts = in.get<int>();
   clustering.iterations = in.get<int>();
   clustering.parts_suggested = in.get<char>() != 0;
+  clustering.tip_covariate = in.get<char>() != 0;
   const auto count = in.get<std::int64_t>();
   for (std::int64_t i = 0; i < count; ++i) {
     Eigen::VectorXi labels(in.get<std::int64_t>());
@@ -262,6 +271,7 @@ MpiFamilyResult run_family_mpi(const std::vector<std::filesystem::path>& meshes,
   out.local.clustering.parts = family->parts;
   out.local.clustering.iterations = family->iterations;
   out.local.clustering.parts_suggested = family->parts_suggested;
+  out.local.clustering.tip_covariate = family->tip_covariate;
   out.local.expected_shapes = static_cast<int>(ordered.size());
   int failures = static_cast<int>(out.local.failures.size());
   MPI_Allreduce(&failures, &out.total_failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -86,14 +87,15 @@ Scored run_and_score(const std::vector<fs::path>& files, const std::vector<Eigen
 }
 
 Scored synthetic(SynthFamily which, int count, const PipelineParams& base = {},
-                 double variation = 1.0) {
+                 double variation = 1.0, std::uint64_t seed = 3) {
   const fs::path dir = cosk::test::scratch_dir();
   std::vector<fs::path> files;
   std::vector<Eigen::VectorXi> truth;
   for (const SynthShape& s :
-       synth_family({.family = which, .count = count, .seed = 3, .variation = variation})) {
-    // the variation in the name: families of several variations share the scratch folder
-    std::string stem = std::to_string(std::lround(100 * variation));
+       synth_family({.family = which, .count = count, .seed = seed, .variation = variation})) {
+    // seed and variation in the name: families of several share the scratch folder
+    std::string stem = std::to_string(seed);
+    stem.append("_").append(std::to_string(std::lround(100 * variation)));
     stem.append("_").append(s.name);  // (not "v" + ...: GCC 12's false -Wrestrict)
     files.push_back(dir / (stem + ".off"));
     write_off(files.back(), s.mesh);
@@ -153,17 +155,17 @@ TEST(FamilyAccuracy, GaussianRefinementRaisesSyntheticAccuracy) {
 }
 
 // Issue 5's test "on a synthetic quadruped family the clusters match the true parts" with what
-// holds today: measured purity 0.791 on these 4 shapes (0.786 on cosk_results' 6; a single cluster
-// would have the largest part's share, about 0.41).
+// holds today: measured purity 0.840 on these 4 shapes (0.791 before the ground contacts and the
+// tip covariate; a single cluster would have the largest part's share, about 0.41).
 TEST(FamilyAccuracy, SyntheticQuadrupedClustersAreMostlyPure) {
   const double purity = synthetic(SynthFamily::quadruped, 4).purity;
-  EXPECT_GE(purity, 0.75) << "purity " << purity;
+  EXPECT_GE(purity, 0.8) << "purity " << purity;
 }
 
-// Issue 5's goal, not met: purity >= 0.9. Even four identical copies of the family's mean
-// quadruped (variation 0) reach only 0.843: the shortfall is in how the descriptors group one
-// shape's edges (legs split along their length, head, neck and tail in one cluster), not in
-// the shapes' differences.
+// Issue 5's goal, not met: purity >= 0.9 (measured 0.840). Even four identical copies of the
+// family's mean quadruped (variation 0) reach only 0.857 (0.843 before the contacts and the tip
+// covariate): the shortfall is in how the descriptors group one shape's edges (head and tail in
+// one cluster), not in the shapes' differences.
 TEST(FamilyAccuracy, DISABLED_SyntheticQuadrupedClustersAreNinetyPercentPure) {
   const double varied = synthetic(SynthFamily::quadruped, 4).purity;
   const double mean_shape = synthetic(SynthFamily::quadruped, 4, {}, 0.0).purity;
@@ -171,7 +173,25 @@ TEST(FamilyAccuracy, DISABLED_SyntheticQuadrupedClustersAreNinetyPercentPure) {
   EXPECT_GE(mean_shape, 0.9) << "four copies of the mean quadruped: purity " << mean_shape;
 }
 
-// Goal of issue 6, not met yet (6 shapes: quadrupeds 0.78, humanoids 0.78).
+// The ground contacts (GB) and the tip-distance covariate of the refinement are defaults
+// because together they model a limb: all its feet in the base, its descriptors' drift from tip
+// to torso in the cluster mean (bench/ACCURACY.md; 6 shapes, 4 seeds: quadrupeds 78.1 -> 84.9 %,
+// humanoids 84.9 -> 93.6 %). Here 4 shapes, seeds 3 and 9, measured: quadrupeds 0.747 -> 0.716
+// and 0.650 -> 0.860, humanoids 0.925 -> 0.946 and 0.754 -> 0.948 (mean gain 0.098).
+TEST(FamilyAccuracy, ContactsAndTipCovariateRaiseSyntheticAccuracy) {
+  PipelineParams before;  // the defaults until 2026-12-22
+  before.descriptors.gb.contact_band = 0.0;
+  before.cluster.refine_covariate = RefineCovariate::none;
+  double gain = 0.0;
+  for (const std::uint64_t seed : {3, 9})
+    for (const SynthFamily which : {SynthFamily::quadruped, SynthFamily::humanoid})
+      gain += (synthetic(which, 4, {}, 1.0, seed).accuracy -
+               synthetic(which, 4, before, 1.0, seed).accuracy) / 4.0;
+  EXPECT_GT(gain, 0.05);
+}
+
+// Goal of issue 6, not met yet (these 4 shapes: quadrupeds 0.716, humanoids 0.946; 6 shapes, 4 seeds:
+// quadrupeds 83.2-87.2 %, humanoids 84.2-97.8 %).
 TEST(FamilyAccuracy, DISABLED_SyntheticFamiliesReachNinetyFivePercent) {
   EXPECT_GE(synthetic(SynthFamily::quadruped, 4).accuracy, 0.95);
   EXPECT_GE(synthetic(SynthFamily::humanoid, 4).accuracy, 0.95);
@@ -190,7 +210,7 @@ TEST(FamilyAccuracy, SquaredKernelBeatsPaperLinearOnPlier) {
   EXPECT_GT(squared.accuracy, paper.accuracy);
 }
 
-// Regression guard for the whole pipeline on real data: measured 0.858 (one label 0.586).
+// Regression guard for the whole pipeline on real data: measured 0.920 (one label 0.586).
 TEST(FamilyAccuracy, PlierBeatsOneLabelBaseline) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");
@@ -212,7 +232,7 @@ TEST(FamilyAccuracy, PlierWithWholeBranchContextReachesPaperAccuracy) {
 }
 
 // Goal of issue 6 with the paper's per-edge histograms and the defaults (paper Table 1: 80.9 %):
-// measured 0.858 on the 20 shapes (the refinement on histogram quartiles; 0.812 on the means).
+// measured 0.920 on the 20 shapes (0.858 without the ground contacts and the tip covariate).
 TEST(FamilyAccuracy, PlierReachesPaperAccuracy) {
   const auto data = plier(20);
   COSK_SKIP_WITHOUT(data, "Princeton Plier meshes and labels");

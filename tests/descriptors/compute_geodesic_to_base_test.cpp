@@ -99,7 +99,7 @@ TEST(ComputeGeodesicToBase, GroundContactsPutARaisedFootInTheBase) {
       if (c(f, 0) * side > 0 && (low < 0 || c(f, 1) < c(low, 1))) low = f;
     return gb(low) * unit;
   };
-  const Eigen::VectorXd plain = compute_geodesic_to_base(mesh);
+  const Eigen::VectorXd plain = compute_geodesic_to_base(mesh, {.contact_band = 0.0});
   const Eigen::VectorXd contacts = compute_geodesic_to_base(mesh, {.contact_band = 0.25});
   EXPECT_LT(gb_at_lowest_face_of(plain, -1.0), 0.05);
   EXPECT_GT(gb_at_lowest_face_of(plain, +1.0), 1.5);  // up one leg, across, down the other

@@ -45,6 +45,15 @@ TEST(EdgeHistograms, EveryBlockSumsToOneAndEmptyEdgesAreFlagged) {
   EXPECT_GE(h.H.minCoeff(), 0.0);
 }
 
+// What the clustering's automatic covariate looks at: the skeleton's loops.
+TEST(EdgeHistograms, CountTheSkeletonsCycles) {
+  Fixture fx;
+  EXPECT_EQ(edge_histograms(fx.mesh, fx.skeleton, fx.descriptors).skeleton_cycles, 0);  // a path
+  fx.skeleton.edges.conservativeResize(4, 2);
+  fx.skeleton.edges.row(3) << 3, 0;  // close it into a loop
+  EXPECT_EQ(edge_histograms(fx.mesh, fx.skeleton, fx.descriptors).skeleton_cycles, 1);
+}
+
 TEST(EdgeHistograms, ValuesLandInTheirBinsAndOneInTheLast) {
   const Fixture fx;
   const EdgeHistograms h = edge_histograms(fx.mesh, fx.skeleton, fx.descriptors, {.bins = 20});

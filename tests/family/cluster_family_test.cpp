@@ -152,5 +152,27 @@ TEST(ClusterFamily, TipDistanceCovariateNeedsTipDistances) {
   }
   const FamilyClustering fc = cluster_family(fam.shapes, tip);
   EXPECT_EQ(fc.parts, 3);
+  EXPECT_TRUE(fc.tip_covariate);
   EXPECT_GE(family_purity(fc, fam, 3), 0.9);
+}
+
+// The default covariate is automatic: the tip distance for families of tree skeletons (up to a
+// quarter of them with a loop), plain Gaussians when loops are common (chair frames) or when
+// the histograms carry no tip distances (hand-made ones), and never an error for the latter.
+TEST(ClusterFamily, AutomaticCovariateFollowsTheSkeletonsLoops) {
+  test::PlantedFamily fam = test::make_planted_family({.shapes = 8, .edges_per_shape = 30, .parts = 3});
+  const ClusterParams automatic{.parts = 3};
+  ASSERT_EQ(automatic.refine_covariate, RefineCovariate::automatic);
+  EXPECT_FALSE(cluster_family(fam.shapes, automatic).tip_covariate);  // no tip distances
+  for (EdgeHistograms& h : fam.shapes) h.tip_distance = Eigen::VectorXd::LinSpaced(h.H.rows(), 0.0, 1.0);
+  EXPECT_TRUE(cluster_family(fam.shapes, automatic).tip_covariate);  // trees
+  fam.shapes[0].skeleton_cycles = fam.shapes[1].skeleton_cycles = 1;
+  EXPECT_TRUE(cluster_family(fam.shapes, automatic).tip_covariate);  // 2 of 8: spurious loops
+  fam.shapes[2].skeleton_cycles = 3;
+  const FamilyClustering loops = cluster_family(fam.shapes, automatic);  // 3 of 8
+  EXPECT_FALSE(loops.tip_covariate);
+  EXPECT_GE(family_purity(loops, fam, 3), 0.9);
+  ClusterParams bad = automatic;
+  bad.tip_covariate_max_cyclic = 1.5;
+  EXPECT_THROW(cluster_family(fam.shapes, bad), InvalidInput);
 }

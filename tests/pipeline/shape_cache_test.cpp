@@ -136,6 +136,7 @@ TEST(ShapeCache, EntriesRoundTripBitForBitAndDamagedOnesAreMisses) {
   EXPECT_EQ(back->histograms.empty, shape.histograms->empty);
   // not stored: derived from the cached skeleton, as edge_histograms derives it
   EXPECT_EQ(back->histograms.tip_distance, edge_tip_distance(back->skeleton));
+  EXPECT_EQ(back->histograms.skeleton_cycles, skeleton_topology(back->skeleton).cycles);
   std::vector<fs::path> leftovers;
   for (const auto& entry : fs::directory_iterator(dir)) leftovers.push_back(entry.path().filename());
   EXPECT_EQ(leftovers, std::vector<fs::path>{"0123456789abcdef.coskcache"});  // no temporary files

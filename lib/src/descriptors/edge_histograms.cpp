@@ -58,6 +58,7 @@ EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,
   out.empty.assign(static_cast<size_t>(ne), false);
   try {
     out.tip_distance = edge_tip_distance(skeleton);
+    out.skeleton_cycles = skeleton_topology(skeleton).cycles;
   } catch (const InvalidInput& e) {
     throw InvalidInput(with_context(name, std::string("edge histograms: ") + e.what()));
   }

@@ -93,6 +93,23 @@ Eigen::VectorXi merge_clusters(const Affinities& A, const std::array<double, des
   return labels;
 }
 
+// Whether the refinement models the tip-distance trend (RefineCovariate::automatic: when the
+// family's skeletons are trees, with a tolerance for spurious loops).
+bool use_tip_covariate(const std::vector<EdgeHistograms>& shapes, const ClusterParams& params) {
+  switch (params.refine_covariate) {
+    case RefineCovariate::none: return false;
+    case RefineCovariate::tip_distance: return true;
+    case RefineCovariate::automatic: break;
+  }
+  std::size_t cyclic = 0;
+  for (const EdgeHistograms& h : shapes) {
+    if (h.tip_distance.size() != h.H.rows()) return false;
+    if (h.skeleton_cycles > 0) ++cyclic;
+  }
+  return static_cast<double>(cyclic) <=
+         params.tip_covariate_max_cyclic * static_cast<double>(shapes.size());
+}
+
 }  // namespace
 
 FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
@@ -100,6 +117,8 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
   if (shapes.empty()) throw InvalidInput("cluster_family: no shapes");
   if (params.parts < 0 || params.max_parts < 2)
     throw InvalidInput("cluster_family: parts must be >= 0 and max_parts >= 2");
+  if (!(params.tip_covariate_max_cyclic >= 0 && params.tip_covariate_max_cyclic <= 1))
+    throw InvalidInput("cluster_family: tip_covariate_max_cyclic must be in [0, 1]");
   const int bins = shapes.front().bins;
   Eigen::Index total = 0, used = 0;
   for (size_t s = 0; s < shapes.size(); ++s) {
@@ -112,7 +131,8 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
       throw InvalidInput(name + ": empty flags for " + std::to_string(h.empty.size()) +
                          " edges, histograms for " + std::to_string(h.H.rows()));
     if (params.refine && params.refine_covariate != RefineCovariate::none &&
-        h.tip_distance.size() != h.H.rows())
+        h.tip_distance.size() != h.H.rows() &&
+        !(params.refine_covariate == RefineCovariate::automatic && h.tip_distance.size() == 0))
       throw InvalidInput(name + ": tip distances for " + std::to_string(h.tip_distance.size()) +
                          " edges, histograms for " + std::to_string(h.H.rows()) +
                          " (the refinement's covariate)");
@@ -186,7 +206,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
         for (Eigen::Index j = 0; j < per; ++j) in_use.push_back(k * per + j);
     const Eigen::MatrixXd features = all(Eigen::all, in_use);
     Eigen::MatrixXd covariates;  // rows in the order of `rows`
-    if (params.refine_covariate == RefineCovariate::tip_distance) {
+    if (use_tip_covariate(shapes, params)) {
       covariates.resize(used, 1);
       Eigen::Index row = 0;
       for (const EdgeHistograms& h : shapes)
@@ -216,6 +236,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
 
   out.alpha = embedding.alpha;
   out.parts = C;
+  out.tip_covariate = params.refine && use_tip_covariate(shapes, params);
   out.iterations = embedding.iterations;
   out.embedding = Eigen::MatrixXd::Zero(total, C);
   out.edge_labels.reserve(shapes.size());

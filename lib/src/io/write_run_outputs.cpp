@@ -53,13 +53,16 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                         {"refine_starts", params.cluster.refine ? params.cluster.refine_starts : 0},
                         {"mixture_em", params.cluster.refine &&
                                            params.cluster.refinement.mixture_iterations > 0},
-                        {"refine_covariate",
-                         params.cluster.refine &&
-                                 params.cluster.refine_covariate == RefineCovariate::tip_distance
-                             ? "tip_distance"
-                             : "none"}};
+                        {"refine_covariate", !params.cluster.refine ? "none"
+                                             : params.cluster.refine_covariate == RefineCovariate::tip_distance
+                                                 ? "tip_distance"
+                                             : params.cluster.refine_covariate == RefineCovariate::automatic
+                                                 ? "automatic"
+                                                 : "none"},
+                        {"gb_contact_band", params.descriptors.gb.contact_band}};
   if (params.cluster.refine && params.cluster.refine_covariate != RefineCovariate::none)
     json["parameters"]["covariate_ridge"] = params.cluster.refinement.covariate_ridge;
+  json["tip_covariate"] = result.clustering.tip_covariate;  // what the refinement modelled
   json["parts"] = result.clustering.parts;
   json["parts_suggested"] = result.clustering.parts_suggested;
   json["aasc_iterations"] = result.clustering.iterations;

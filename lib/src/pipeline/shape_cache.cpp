@@ -216,6 +216,7 @@ std::optional<CachedShape> read_cached_shape(const fs::path& dir, const std::str
   if (!consistent(c)) return std::nullopt;
   try {  // derived from the skeleton, not stored
     c.histograms.tip_distance = edge_tip_distance(c.skeleton);
+    c.histograms.skeleton_cycles = skeleton_topology(c.skeleton).cycles;
   } catch (const InvalidInput&) {
     return std::nullopt;  // a self-loop: not an entry we wrote
   }

@@ -68,6 +68,7 @@ struct EdgeHistograms {
   std::vector<bool> empty;  ///< `#E` true where the edge has no faces
   Eigen::VectorXd tip_distance{};  ///< `#E` `edge_tip_distance` of the skeleton, in [0, 1]
                                    ///< (empty when the histograms were made without a skeleton)
+  int skeleton_cycles = 0;  ///< independent cycles of the skeleton (`SkeletonTopology::cycles`)
 };
 
 /// The family-wide result of affinity-aggregation spectral clustering.
@@ -78,6 +79,8 @@ struct FamilyClustering {
   int parts = 0;                    ///< C
   int iterations = 0;               ///< AASC iterations run
   bool parts_suggested = false;     ///< true when C came from the eigengap, not from the user
+  bool tip_covariate = false;       ///< the refinement modelled each cluster's drift along the
+                                    ///< tip distance (`RefineCovariate`)
 };
 
 /// A pruned skeleton whose every edge carries a family-consistent part label.

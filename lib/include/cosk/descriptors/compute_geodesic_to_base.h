@@ -38,7 +38,11 @@ struct GeodesicToBaseParams {
   /// lowest `base_fraction` joins the base (a raised foot counts as a foot). Extremities are
   /// the minima of the height over the surface that stand out by at least `base_fraction`
   /// (0-dimensional persistence). 0: the lowest `base_fraction` of the whole shape only.
-  double contact_band = 0.0;
+  /// Default 0.1: with the base at a raised foot's own lowest point too, the legs of one family
+  /// get comparable GB (bench/ACCURACY.md: on its own it splits legs along their length, but
+  /// with the refinement's tip covariate, which models that trend, the synthetic families gain
+  /// 7-9 points and Plier 6; COSEG chairs, without the covariate, 73.7 -> 72.9 %).
+  double contact_band = 0.1;
   int centre_sample_count = 32;  ///< FPS sources for the AGD that locates the geodesic centre
   double time_factor = 2.0;     ///< heat-method m in t = m h^2 (dimensionless)
   std::string name = {};        ///< shape name used in error messages (may be empty)

@@ -29,8 +29,8 @@ struct HistogramParams {
 /// \param mesh the mesh the descriptors and feature transform refer to
 /// \param skeleton its skeleton, `face_to_edge` (`#F`, values in [0, #E)) filled
 /// \param descriptors `#F x 5` normalised descriptors, values in [0, 1]
-/// \return `#E x (5 * bins)` histograms, the `#E` empty flags and the `#E`
-///         `edge_tip_distance` of the skeleton
+/// \return `#E x (5 * bins)` histograms, the `#E` empty flags, the `#E`
+///         `edge_tip_distance` of the skeleton and its number of independent cycles
 /// \throws InvalidInput on mismatched sizes, an unmapped face, a value outside [0, 1] or NaN,
 ///         bins outside [1, 10000], or a skeleton edge that is a self-loop or names a missing node
 EdgeHistograms edge_histograms(const Mesh& mesh, const Skeleton& skeleton,

@@ -28,12 +28,20 @@ enum class RefineFeatures {
 };
 
 /// Covariates of the refinement: a coordinate along which each cluster's mean may drift.
-/// Measured (bench/ACCURACY.md, "Tip distance as a covariate"): Plier 85.8 -> 92.0 %, the Human
-/// proxy +6.6, but COSEG chairs 73.7 -> 48.0 % (a leg and the seat become one cluster with a
-/// trend), so `none` is the default.
+/// Along a limb the positional descriptors (AGD, GB) change steadily from its tip to the torso,
+/// so plain Gaussians split a limb across its length and merge small parts instead; the tip
+/// distance lets a cluster follow that trend. It is a coordinate of tree skeletons (limbs
+/// hanging off a body); on skeletons with loops (chair frames) it is not, and there a leg and
+/// the seat become one cluster with a trend. Measured (bench/ACCURACY.md, "Ground contacts and
+/// the tip covariate together"), with the GB ground contacts: Plier 85.8 -> 92.0 %, synthetic
+/// quadrupeds / humanoids (4 seeds) 78.1 -> 84.9 / 84.9 -> 93.6 %, COSEG chairs (half the
+/// skeletons with a cycle) 73.7 -> 48.0 % when forced.
 enum class RefineCovariate {
   none,          ///< plain Gaussians
   tip_distance,  ///< `EdgeHistograms::tip_distance` (`edge_tip_distance`): limbs drift tip -> torso
+  automatic,     ///< `tip_distance` when every shape has tip distances and at most
+                 ///< `ClusterParams::tip_covariate_max_cyclic` of the skeletons have a cycle;
+                 ///< else `none`
 };
 
 /// Parameters of `cluster_family`.
@@ -73,8 +81,13 @@ struct ClusterParams {
   /// included (bench/ACCURACY.md: Plier 69.7 -> 80.3 % with 4 starts, 81.2 % with mixture EM).
   int refine_starts = 4;
   /// Covariate of the refinement's cluster means (`refine_clusters`); `tip_distance` needs the
-  /// histograms' `tip_distance` (filled by `edge_histograms`).
-  RefineCovariate refine_covariate = RefineCovariate::none;
+  /// histograms' `tip_distance` (filled by `edge_histograms`). `FamilyClustering::tip_covariate`
+  /// says what `automatic` chose.
+  RefineCovariate refine_covariate = RefineCovariate::automatic;
+  /// `automatic`: the largest share of the family's skeletons with a cycle
+  /// (`EdgeHistograms::skeleton_cycles` > 0) for which the tip distance is used (measured: limb
+  /// families 0-10 % from spurious MCF loops, COSEG chairs 50 %, Princeton chairs 100 %)
+  double tip_covariate_max_cyclic = 0.25;
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):
