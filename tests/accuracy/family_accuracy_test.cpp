@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,8 @@ using namespace cosk;
 struct Scored {
   double accuracy = 0.0;  // Eq. 8, one matching for the family
   double baseline = 0.0;  // every face one label
-  double purity = 0.0;    // of the k-means clusters (before pruning and graph cut): the area share
-                          // of each cluster's majority true part, summed over clusters
+  double purity = 0.0;    // of the family clustering's edge clusters (before pruning and graph
+                          // cut): the area share of each cluster's majority true part, summed
 };
 
 // Area-weighted purity of the family's edge clusters, every input face counted with the cluster
@@ -37,6 +38,7 @@ double cluster_purity(const FamilyResult& result, const std::vector<fs::path>& f
   for (const ShapeOutcome& shape : result.shapes) {
     size_t i = 0;
     while (i < files.size() && files[i].stem().string() != shape.name) ++i;
+    if (i == files.size()) throw std::logic_error("no input file for shape " + shape.name);
     const Eigen::VectorXd area = face_areas(read_mesh(files[i]));
     const double total = area.sum();
     for (Eigen::Index f = 0; f < shape.input_face.size(); ++f) {

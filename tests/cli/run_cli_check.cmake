@@ -72,7 +72,8 @@ run(3 run "${DIR}/nothing" --out "${DIR}/y")
 run(3 run "${DIR}/does-not-exist" --out "${DIR}/z")
 
 # --refine-covariate: recorded in family.json; an unknown covariate is a usage error.
-# What the automatic default chose is recorded too (tree skeletons here: the tip distance).
+# What the automatic default chose is recorded too: the tip distance, as these three humanoids'
+# skeletons are trees (with 3 shapes a single spurious MCF loop would exceed the quarter).
 string(JSON covariate GET "${json}" parameters refine_covariate)
 if(NOT covariate STREQUAL "automatic")
   message(FATAL_ERROR "family.json refine_covariate = ${covariate}, expected automatic by default")
@@ -88,5 +89,11 @@ string(JSON used GET "${plain_json}" tip_covariate)
 if(NOT covariate STREQUAL "none" OR NOT used STREQUAL "OFF")
   message(FATAL_ERROR "family.json refine_covariate = ${covariate}, tip_covariate = ${used} "
                       "with --refine-covariate none")
+endif()
+run(0 run "${DIR}/family" --parts 4 --seed 2 --refine-covariate tip --out "${DIR}/run_tip")
+file(READ "${DIR}/run_tip/family.json" tip_json)
+string(JSON covariate GET "${tip_json}" parameters refine_covariate)
+if(NOT covariate STREQUAL "tip_distance")
+  message(FATAL_ERROR "family.json refine_covariate = ${covariate} with --refine-covariate tip")
 endif()
 run(2 run "${DIR}/family" --parts 4 --refine-covariate bogus --out "${DIR}/run_bogus")

@@ -78,9 +78,10 @@ TEST(ComputeGeodesicToBase, RejectsBadInput) {
   EXPECT_THROW(compute_geodesic_to_base(sphere, {.centre_sample_count = 0}), InvalidInput);
 }
 
-// An arch standing on two legs, one foot raised by 0.15 (12 % of the height): by default the
-// base is the lowest 2 % only (the lower foot), so the raised foot is far from the base; with
-// ground contacts within 25 % of the height, each foot's own lowest 2 % joins the base.
+// An arch standing on two legs, one foot raised by 0.15 (12 % of the height): without ground
+// contacts the base is the lowest 2 % only (the lower foot), so the raised foot is far from the
+// base; with ground contacts within 25 % of the height, each foot's own lowest 2 % joins the
+// base (the default band, 10 %, is below this foot: see the last lines).
 TEST(ComputeGeodesicToBase, GroundContactsPutARaisedFootInTheBase) {
   const auto arch = [](const Vec3& p) {
     using implicit::capsule, implicit::smooth_union;

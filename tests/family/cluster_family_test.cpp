@@ -157,22 +157,38 @@ TEST(ClusterFamily, TipDistanceCovariateNeedsTipDistances) {
 }
 
 // The default covariate is automatic: the tip distance for families of tree skeletons (up to a
-// quarter of them with a loop), plain Gaussians when loops are common (chair frames) or when
-// the histograms carry no tip distances (hand-made ones), and never an error for the latter.
+// quarter of them with a loop), plain Gaussians when loops are common (chair frames), when a
+// skeleton's cycle count is unknown, or when some histograms carry no tip distances (hand-made
+// ones), and never an error for the latter.
 TEST(ClusterFamily, AutomaticCovariateFollowsTheSkeletonsLoops) {
   test::PlantedFamily fam = test::make_planted_family({.shapes = 8, .edges_per_shape = 30, .parts = 3});
   const ClusterParams automatic{.parts = 3};
+  ClusterParams tip = automatic, plain = automatic;
+  tip.refine_covariate = RefineCovariate::tip_distance;
+  plain.refine_covariate = RefineCovariate::none;
   ASSERT_EQ(automatic.refine_covariate, RefineCovariate::automatic);
   EXPECT_FALSE(cluster_family(fam.shapes, automatic).tip_covariate);  // no tip distances
-  for (EdgeHistograms& h : fam.shapes) h.tip_distance = Eigen::VectorXd::LinSpaced(h.H.rows(), 0.0, 1.0);
-  EXPECT_TRUE(cluster_family(fam.shapes, automatic).tip_covariate);  // trees
+  for (EdgeHistograms& h : fam.shapes) {
+    // a trend along the tip distance that differs by part, so the two models can disagree
+    h.tip_distance = Eigen::VectorXd::LinSpaced(h.H.rows(), 0.0, 1.0);
+    h.skeleton_cycles = 0;
+  }
+  fam.shapes[3].tip_distance.resize(0);
+  EXPECT_FALSE(cluster_family(fam.shapes, automatic).tip_covariate);  // one shape without them
+  fam.shapes[3].tip_distance = Eigen::VectorXd::LinSpaced(fam.shapes[3].H.rows(), 0.0, 1.0);
+  const FamilyClustering trees = cluster_family(fam.shapes, automatic);
+  EXPECT_TRUE(trees.tip_covariate);
+  EXPECT_EQ(trees.edge_labels, cluster_family(fam.shapes, tip).edge_labels);
   fam.shapes[0].skeleton_cycles = fam.shapes[1].skeleton_cycles = 1;
   EXPECT_TRUE(cluster_family(fam.shapes, automatic).tip_covariate);  // 2 of 8: spurious loops
-  fam.shapes[2].skeleton_cycles = 3;
-  const FamilyClustering loops = cluster_family(fam.shapes, automatic);  // 3 of 8
+  fam.shapes[2].skeleton_cycles = -1;  // unknown counts as a loop: 3 of 8
+  const FamilyClustering loops = cluster_family(fam.shapes, automatic);
   EXPECT_FALSE(loops.tip_covariate);
+  EXPECT_EQ(loops.edge_labels, cluster_family(fam.shapes, plain).edge_labels);
   EXPECT_GE(family_purity(loops, fam, 3), 0.9);
+  fam.shapes[4].tip_distance.resize(5);  // present but of the wrong length: an error
+  EXPECT_THROW(cluster_family(fam.shapes, automatic), InvalidInput);
   ClusterParams bad = automatic;
-  bad.tip_covariate_max_cyclic = 1.5;
+  bad.tip_covariate_max_cyclic_share = 1.5;
   EXPECT_THROW(cluster_family(fam.shapes, bad), InvalidInput);
 }

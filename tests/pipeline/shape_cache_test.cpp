@@ -65,17 +65,17 @@ ShapeOutcome small_outcome() {
   s.input_face = (Eigen::VectorXi(3) << 1, 0, 1).finished();
   Skeleton k;
   k.nodes = (MatX3d(3, 3) << 0, 0, 0, 1, 0.5, 0, 2, 0, 1.0 / 3.0).finished();
-  k.edges = (MatX2i(2, 2) << 0, 1, 1, 2).finished();
+  k.edges = (MatX2i(3, 2) << 0, 1, 1, 2, 2, 0).finished();  // a loop: one cycle
   k.vertex_to_node = (Eigen::VectorXi(4) << 0, 1, 2, 2).finished();
   k.face_to_edge = (Eigen::VectorXi(2) << 1, 0).finished();
   s.skeleton = share(std::move(k));
   EdgeHistograms h;
   h.bins = 2;
-  h.H = Eigen::MatrixXd::Zero(2, 10);
+  h.H = Eigen::MatrixXd::Zero(3, 10);
   h.H(0, 0) = 0.1;
   h.H(0, 1) = 0.9;
   h.H(1, 3) = 1.0;
-  h.empty = {false, true};
+  h.empty = {false, true, true};
   s.histograms = share(std::move(h));
   return s;
 }
@@ -136,7 +136,7 @@ TEST(ShapeCache, EntriesRoundTripBitForBitAndDamagedOnesAreMisses) {
   EXPECT_EQ(back->histograms.empty, shape.histograms->empty);
   // not stored: derived from the cached skeleton, as edge_histograms derives it
   EXPECT_EQ(back->histograms.tip_distance, edge_tip_distance(back->skeleton));
-  EXPECT_EQ(back->histograms.skeleton_cycles, skeleton_topology(back->skeleton).cycles);
+  EXPECT_EQ(back->histograms.skeleton_cycles, 1);
   std::vector<fs::path> leftovers;
   for (const auto& entry : fs::directory_iterator(dir)) leftovers.push_back(entry.path().filename());
   EXPECT_EQ(leftovers, std::vector<fs::path>{"0123456789abcdef.coskcache"});  // no temporary files
@@ -161,7 +161,7 @@ TEST(ShapeCache, EntriesRoundTripBitForBitAndDamagedOnesAreMisses) {
   }
   ShapeOutcome bad = small_outcome();
   EdgeHistograms h = *bad.histograms;
-  h.empty = {false};  // inconsistent with 2 edges
+  h.empty = {false};  // inconsistent with 3 edges
   bad.histograms = share(std::move(h));
   write_cached_shape(dir, "bad", bad);
   EXPECT_FALSE(read_cached_shape(dir, "bad"));

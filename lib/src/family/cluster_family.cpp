@@ -94,7 +94,8 @@ Eigen::VectorXi merge_clusters(const Affinities& A, const std::array<double, des
 }
 
 // Whether the refinement models the tip-distance trend (RefineCovariate::automatic: when the
-// family's skeletons are trees, with a tolerance for spurious loops).
+// family's skeletons are trees, with a tolerance for spurious loops; an unknown cycle count
+// counts as a loop, so histograms from a custom step without it get plain Gaussians).
 bool use_tip_covariate(const std::vector<EdgeHistograms>& shapes, const ClusterParams& params) {
   switch (params.refine_covariate) {
     case RefineCovariate::none: return false;
@@ -104,10 +105,10 @@ bool use_tip_covariate(const std::vector<EdgeHistograms>& shapes, const ClusterP
   std::size_t cyclic = 0;
   for (const EdgeHistograms& h : shapes) {
     if (h.tip_distance.size() != h.H.rows()) return false;
-    if (h.skeleton_cycles > 0) ++cyclic;
+    if (h.skeleton_cycles != 0) ++cyclic;
   }
   return static_cast<double>(cyclic) <=
-         params.tip_covariate_max_cyclic * static_cast<double>(shapes.size());
+         params.tip_covariate_max_cyclic_share * static_cast<double>(shapes.size());
 }
 
 }  // namespace
@@ -117,8 +118,8 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
   if (shapes.empty()) throw InvalidInput("cluster_family: no shapes");
   if (params.parts < 0 || params.max_parts < 2)
     throw InvalidInput("cluster_family: parts must be >= 0 and max_parts >= 2");
-  if (!(params.tip_covariate_max_cyclic >= 0 && params.tip_covariate_max_cyclic <= 1))
-    throw InvalidInput("cluster_family: tip_covariate_max_cyclic must be in [0, 1]");
+  if (!(params.tip_covariate_max_cyclic_share >= 0 && params.tip_covariate_max_cyclic_share <= 1))
+    throw InvalidInput("cluster_family: tip_covariate_max_cyclic_share must be in [0, 1]");
   const int bins = shapes.front().bins;
   Eigen::Index total = 0, used = 0;
   for (size_t s = 0; s < shapes.size(); ++s) {

@@ -68,7 +68,8 @@ struct EdgeHistograms {
   std::vector<bool> empty;  ///< `#E` true where the edge has no faces
   Eigen::VectorXd tip_distance{};  ///< `#E` `edge_tip_distance` of the skeleton, in [0, 1]
                                    ///< (empty when the histograms were made without a skeleton)
-  int skeleton_cycles = 0;  ///< independent cycles of the skeleton (`SkeletonTopology::cycles`)
+  int skeleton_cycles = -1;  ///< independent cycles of the skeleton (`SkeletonTopology::cycles`);
+                             ///< -1: unknown (histograms made without a skeleton)
 };
 
 /// The family-wide result of affinity-aggregation spectral clustering.

@@ -34,13 +34,13 @@ enum class RefineFeatures {
 /// hanging off a body); on skeletons with loops (chair frames) it is not, and there a leg and
 /// the seat become one cluster with a trend. Measured (bench/ACCURACY.md, "Ground contacts and
 /// the tip covariate together"), with the GB ground contacts: Plier 85.8 -> 92.0 %, synthetic
-/// quadrupeds / humanoids (4 seeds) 78.1 -> 84.9 / 84.9 -> 93.6 %, COSEG chairs (half the
+/// quadrupeds / humanoids (4 seeds) 78.1 -> 84.9 / 84.9 -> 93.6 %, COSEG chairs (18 of 22
 /// skeletons with a cycle) 73.7 -> 48.0 % when forced.
 enum class RefineCovariate {
   none,          ///< plain Gaussians
   tip_distance,  ///< `EdgeHistograms::tip_distance` (`edge_tip_distance`): limbs drift tip -> torso
   automatic,     ///< `tip_distance` when every shape has tip distances and at most
-                 ///< `ClusterParams::tip_covariate_max_cyclic` of the skeletons have a cycle;
+                 ///< `ClusterParams::tip_covariate_max_cyclic_share` of the skeletons have a cycle;
                  ///< else `none`
 };
 
@@ -85,9 +85,10 @@ struct ClusterParams {
   /// says what `automatic` chose.
   RefineCovariate refine_covariate = RefineCovariate::automatic;
   /// `automatic`: the largest share of the family's skeletons with a cycle
-  /// (`EdgeHistograms::skeleton_cycles` > 0) for which the tip distance is used (measured: limb
-  /// families 0-10 % from spurious MCF loops, COSEG chairs 50 %, Princeton chairs 100 %)
-  double tip_covariate_max_cyclic = 0.25;
+  /// (`EdgeHistograms::skeleton_cycles` > 0, or unknown: < 0) for which the tip distance is used
+  /// (measured: limb families 0-10 % from spurious MCF loops, COSEG chairs 82 %, Princeton
+  /// chairs 100 %)
+  double tip_covariate_max_cyclic_share = 0.25;
 };
 
 /// Clusters all skeleton edges of a family into C parts (Sec. 3 of Xu et al., "Co-skeletons"):
