@@ -89,6 +89,12 @@ TEST(ReportHtml, IsOneSelfContainedFileWithEveryShapePlotsAndWeights) {
   EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 12u);
   EXPECT_NE(html.find("7 nodes / 6 edges"), std::string::npos);
   EXPECT_EQ(html.find("Accuracy"), std::string::npos) << "no truth, no accuracy section";
+  EXPECT_EQ(html.find("tip distance"), std::string::npos);  // plain Gaussians here
+  FamilyResult tip = family(3);
+  tip.clustering.tip_covariate = true;  // what RefineCovariate::automatic chose is shown
+  EXPECT_NE(report_html(tip, {}, PipelineParams{}, {.embedding = {.iterations = 10}})
+                .find("clusters follow the tip distance"),
+            std::string::npos);
 }
 
 TEST(ReportHtml, UsesGivenImagesWhenTheMeshWasNotKept) {
