@@ -14,7 +14,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,21 +30,19 @@ struct Scored {
 };
 
 // Area-weighted purity of the family's edge clusters, every input face counted with the cluster
-// of its skeleton edge (feature transform); faces without truth (< 0) are left out.
-double cluster_purity(const FamilyResult& result, const std::vector<fs::path>& files,
-                      const std::vector<Eigen::VectorXi>& truth) {
+// of its skeleton edge (feature transform); faces without truth (< 0) are left out. `scored[k]`
+// holds the truth and face areas of `result.shapes[k]`.
+double cluster_purity(const FamilyResult& result, const std::vector<LabelledShape>& scored) {
   std::map<std::pair<int, int>, double> area_of;  // (cluster, true part) -> area
-  for (const ShapeOutcome& shape : result.shapes) {
-    size_t i = 0;
-    while (i < files.size() && files[i].stem().string() != shape.name) ++i;
-    if (i == files.size()) throw std::logic_error("no input file for shape " + shape.name);
-    const Eigen::VectorXd area = face_areas(read_mesh(files[i]));
+  for (size_t k = 0; k < result.shapes.size(); ++k) {
+    const ShapeOutcome& shape = result.shapes[k];
+    const Eigen::VectorXd& area = scored[k].face_area;
     const double total = area.sum();
     for (Eigen::Index f = 0; f < shape.input_face.size(); ++f) {
       const int g = shape.input_face(f);
-      if (g < 0 || truth[i](f) < 0) continue;
+      if (g < 0 || scored[k].truth(f) < 0) continue;
       const int cluster = shape.cluster_labels(shape.skeleton->face_to_edge(g));
-      area_of[{cluster, truth[i](f)}] += area(f) / total;  // every shape weighs the same
+      area_of[{cluster, scored[k].truth(f)}] += area(f) / total;  // every shape weighs the same
     }
   }
   std::map<int, double> majority;
@@ -85,7 +82,7 @@ Scored run_and_score(const std::vector<fs::path>& files, const std::vector<Eigen
                          .face_area = area});
   }
   return {family_accuracy(predicted).accuracy, family_accuracy(one_label).accuracy,
-          cluster_purity(result, files, truth)};
+          cluster_purity(result, predicted)};
 }
 
 Scored synthetic(SynthFamily which, int count, const PipelineParams& base = {},
@@ -98,7 +95,7 @@ Scored synthetic(SynthFamily which, int count, const PipelineParams& base = {},
     // seed and variation in the name: families of several share the scratch folder
     std::string stem = std::to_string(seed);
     stem.append("_").append(std::to_string(std::lround(100 * variation)));
-    stem.append("_").append(s.name);  // (not "v" + ...: GCC 12's false -Wrestrict)
+    stem.append("_").append(s.name);
     files.push_back(dir / (stem + ".off"));
     write_off(files.back(), s.mesh);
     truth.push_back(s.face_label);

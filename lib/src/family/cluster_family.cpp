@@ -195,6 +195,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
   if (over > C) {
     km.labels = merge_clusters(A, embedding.alpha, km.labels, over, C, params.linkage);
   }
+  const bool tip_covariate = params.refine && use_tip_covariate(shapes, params);
   if (params.refine) {
     const std::vector<double> quartiles{0.25, 0.5, 0.75};
     const bool spread = params.refine_features == RefineFeatures::quartiles;
@@ -207,7 +208,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
         for (Eigen::Index j = 0; j < per; ++j) in_use.push_back(k * per + j);
     const Eigen::MatrixXd features = all(Eigen::all, in_use);
     Eigen::MatrixXd covariates;  // rows in the order of `rows`
-    if (use_tip_covariate(shapes, params)) {
+    if (tip_covariate) {
       covariates.resize(used, 1);
       Eigen::Index row = 0;
       for (const EdgeHistograms& h : shapes)
@@ -237,7 +238,7 @@ FamilyClustering cluster_family(const std::vector<EdgeHistograms>& shapes,
 
   out.alpha = embedding.alpha;
   out.parts = C;
-  out.tip_covariate = params.refine && use_tip_covariate(shapes, params);
+  out.tip_covariate = tip_covariate;
   out.iterations = embedding.iterations;
   out.embedding = Eigen::MatrixXd::Zero(total, C);
   out.edge_labels.reserve(shapes.size());

@@ -34,6 +34,15 @@ const char* method_name(SkeletonMethod method) {
   return method == SkeletonMethod::mcf ? "mcf" : "contraction";
 }
 
+const char* covariate_name(RefineCovariate covariate) {
+  switch (covariate) {
+    case RefineCovariate::tip_distance: return "tip_distance";
+    case RefineCovariate::automatic: return "automatic";
+    case RefineCovariate::none: break;
+  }
+  return "none";
+}
+
 }  // namespace
 
 nlohmann::json family_json(const FamilyResult& result, const PipelineParams& params) {
@@ -53,12 +62,9 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                         {"refine_starts", params.cluster.refine ? params.cluster.refine_starts : 0},
                         {"mixture_em", params.cluster.refine &&
                                            params.cluster.refinement.mixture_iterations > 0},
-                        {"refine_covariate", !params.cluster.refine ? "none"
-                                             : params.cluster.refine_covariate == RefineCovariate::tip_distance
-                                                 ? "tip_distance"
-                                             : params.cluster.refine_covariate == RefineCovariate::automatic
-                                                 ? "automatic"
-                                                 : "none"},
+                        {"refine_covariate",
+                         params.cluster.refine ? covariate_name(params.cluster.refine_covariate)
+                                               : "none"},
                         {"gb_contact_band", params.descriptors.gb.contact_band}};
   if (params.cluster.refine && params.cluster.refine_covariate != RefineCovariate::none)
     json["parameters"]["covariate_ridge"] = params.cluster.refinement.covariate_ridge;

@@ -147,7 +147,8 @@ std::string report_html(const FamilyResult& result, const std::map<std::string, 
     << result.expected_shapes << " shapes done, " << result.failures.size() << " failed"
     << (result.cancelled ? " (run cancelled)" : "") << "; C = " << cl.parts
     << (cl.parts_suggested ? " (suggested by the eigengap)" : "") << ", AASC iterations " << cl.iterations
-    << (cl.tip_covariate ? ", clusters follow the tip distance" : "") << "; skeletons: " << method_name(pipeline.method) << ", seed " << pipeline.seed << "; wall time "
+    << (cl.tip_covariate ? ", clusters follow the tip distance" : "")
+    << "; skeletons: " << method_name(pipeline.method) << ", seed " << pipeline.seed << "; wall time "
     << fmt("%.1f", result.wall_seconds) << " s";
   if (params.family_accuracy >= 0) h << "; family accuracy " << fmt("%.1f", 100 * params.family_accuracy) << " %";
   h << ".</p>\n";
