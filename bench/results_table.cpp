@@ -2,11 +2,12 @@
 //
 //   cosk_results [--data DIR] [--work DIR] [--families a,b,...] [--max-shapes N]
 //                [--method mcf|contraction] [--kernel squared|paper_linear|local_scaling]
-//                [--ablation [--only PREFIX]] [--diagnose] [--synth-count N] [--synth-seed S]
-//                [--synth-variation V]
+//                [--ablation [--only PREFIX]] [--diagnose | --diagnose-variant NAME]
+//                [--synth-count N] [--synth-seed S] [--synth-variation V]
 //
 // Families: plier (PSB Plier + labelled-PSB labels, C = 3), quadruped (synthetic, C = 5),
-// humanoid (synthetic, C = 4), chairs (COSEG partial chairs, consistent gt, C = #gt labels),
+// humanoid (synthetic, C = 4), chairs and tele-aliens (COSEG partial set, consistent gt,
+// C = #gt labels),
 // and PSB proxies FourLeg Human Ant Octopus Teddy Glasses Airplane Chair Table Hand Fish Bird
 // Armadillo (per-shape best-matching accuracy against the first human segmentation and Rand
 // index against all of them, C = the median segment count of the first human segmentations).
@@ -279,6 +280,74 @@ Scores evaluate(const Family& fam, const PipelineParams& params) {
   return out;
 }
 
+// Search or model? The refinement's objective (mixture log-likelihood per edge) of the true
+// partition, of the chosen one and of the refinement run from the truth; then, per chosen and
+// per true cluster, its edges, mean tip distance and descriptor medians.
+void explain_refinement(const Family& fam, const std::vector<EdgeHistograms>& hist,
+                        const FamilyClustering& cl, const PipelineParams& params, int truth_labels) {
+  const size_t n = fam.shapes.size();
+  Eigen::Index used = 0;
+  for (size_t i = 0; i < n; ++i) used += static_cast<Eigen::Index>(
+      std::count(hist[i].empty.begin(), hist[i].empty.end(), false));
+  Eigen::MatrixXd H(used, hist.front().H.cols());
+  Eigen::MatrixXd tip(cl.tip_covariate ? used : 0, 1);
+  Eigen::VectorXi truth(used), chosen(used);
+  Eigen::VectorXd edge_area(used);
+  Eigen::Index r = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Shape& s = fam.shapes[i];
+    const Eigen::Index E = s.skeleton.edges.rows();
+    Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(E, truth_labels);
+    for (Eigen::Index f = 0; f < s.mesh.F.rows(); ++f)
+      if (s.truth(f) >= 0) votes(s.skeleton.face_to_edge(f), s.truth(f)) += s.area(f);
+    for (Eigen::Index e = 0; e < E; ++e) {
+      if (hist[i].empty[static_cast<size_t>(e)]) continue;
+      H.row(r) = hist[i].H.row(e);
+      if (cl.tip_covariate) tip(r, 0) = hist[i].tip_distance(e);
+      votes.row(e).maxCoeff(&truth(r));
+      edge_area(r) = votes.row(e).sum() / s.area.sum();
+      chosen(r) = cl.edge_labels[i](e);
+      ++r;
+    }
+  }
+  const int bins = hist.front().bins;
+  const Eigen::MatrixXd features = params.cluster.refine_features == RefineFeatures::quartiles
+      ? histogram_quantiles(H, descriptor_count, bins, {0.25, 0.5, 0.75})
+      : histogram_means(H, descriptor_count, bins);
+  const Eigen::Index per = features.cols() / descriptor_count;  // quartiles or the mean
+  RefineClustersParams score = params.cluster.refinement;
+  score.mixture_iterations = 0;
+  const auto purity = [&](const Eigen::VectorXi& labels) {
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(truth_labels, truth_labels);
+    for (Eigen::Index i = 0; i < used; ++i) t(labels(i), truth(i)) += edge_area(i);
+    return t.rowwise().maxCoeff().sum() / t.sum();
+  };
+  const double ll_truth = mixture_em(features, truth, truth_labels, score, tip).log_likelihood;
+  const double ll_chosen = mixture_em(features, chosen, truth_labels, score, tip).log_likelihood;
+  const Eigen::VectorXi from_truth =
+      refine_clusters(features, truth, truth_labels, params.cluster.refinement, tip);
+  const MixtureFit mix = mixture_em(features, from_truth, truth_labels, params.cluster.refinement, tip);
+  const double ll_from = mixture_em(features, mix.labels, truth_labels, score, tip).log_likelihood;
+  for (int c = 0; c < 2 * truth_labels; ++c) {  // each chosen, then true cluster: edges, mean tip distance, medians
+    double count = 0, t = 0;
+    Eigen::RowVectorXd med = Eigen::RowVectorXd::Zero(descriptor_count);
+    for (Eigen::Index i = 0; i < used; ++i) {
+      if ((c < truth_labels ? chosen(i) : truth(i) + truth_labels) != c) continue;
+      count += 1;
+      if (cl.tip_covariate) t += tip(i, 0);
+      for (int k = 0; k < descriptor_count; ++k) med(k) += features(i, k * per + per / 2);
+    }
+    if (count == 0) continue;
+    std::printf("%-12s   cluster %d: %4.0f edges, tip %.3f, medians", fam.name.c_str(), c, count, t / count);
+    for (int k = 0; k < descriptor_count; ++k) std::printf(" %.3f", med(k) / count);
+    std::printf("\n");
+  }
+  std::printf("%-12s objective per edge: truth %.3f, chosen %.3f; refined from truth %.3f "
+              "(purity %.3f, chosen %.3f, truth edges %.3f)\n",
+              fam.name.c_str(), ll_truth / used, ll_chosen / used, ll_from / used,
+              purity(mix.labels), purity(chosen), purity(truth));
+}
+
 // What limits the family: the oracle (every edge labelled with the majority truth label of its
 // faces, then no clustering error) bounds skeleton + feature-transform quality; the per-
 // descriptor 1-NN accuracy (nearest edge of ANOTHER shape under that descriptor's EMD has the
@@ -364,6 +433,7 @@ void diagnose(const Family& fam, const PipelineParams& params) {
     // purity (issue 5's test measure): area share of each cluster's majority truth label
     std::printf("%-12s cluster purity (area): %.3f\n", fam.name.c_str(),
                 table.rowwise().maxCoeff().sum() / std::max(table.sum(), 1e-300));
+    if (cl.parts == truth_labels && params.cluster.refine) explain_refinement(fam, hist, cl, params, truth_labels);
     int cyclic = 0;
     for (const EdgeHistograms& h : hist) cyclic += h.skeleton_cycles > 0 ? 1 : 0;
     std::printf("%-12s skeletons with a cycle: %d of %zu; tip covariate %s\n", fam.name.c_str(),
@@ -435,6 +505,18 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.dense_max_rows = 0;
       p.cluster.neighbours = k;
     });
+  for (int k : {5, 10, 20}) {
+    v.emplace_back("knn=" + std::to_string(k) + " refine=off", [k](P& p) {
+      p.cluster.dense_max_rows = 0;
+      p.cluster.neighbours = k;
+      p.cluster.refine = false;
+    });
+    v.emplace_back("knn=" + std::to_string(k) + " starts=0", [k](P& p) {
+      p.cluster.dense_max_rows = 0;
+      p.cluster.neighbours = k;
+      p.cluster.refine_starts = 0;
+    });
+  }
   v.emplace_back("refine=off", [](P& p) { p.cluster.refine = false; });
   v.emplace_back("mixture=off", [](P& p) { p.cluster.refinement.mixture_iterations = 0; });
   for (double r : {1e-4, 3e-4, 3e-3, 1e-2})
@@ -468,6 +550,13 @@ std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> ablati
       p.cluster.refine_covariate = RefineCovariate::tip_distance;
       p.cluster.refinement.covariate_ridge = ridge;
     });
+  for (int starts : {8, 16})
+    v.emplace_back("pooling 2 starts=" + std::to_string(starts), [starts](P& p) {
+      p.cluster.refine_starts = starts;
+      p.cluster.refinement.covariance_pooling = 2;
+    });
+  for (double k : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0})
+    v.emplace_back("pooling " + std::to_string(k).substr(0, 4), [k](P& p) { p.cluster.refinement.covariance_pooling = k; });
   v.emplace_back("refine covariate=none", [](P& p) { p.cluster.refine_covariate = RefineCovariate::none; });
   v.emplace_back("refine covariate=tip", [](P& p) { p.cluster.refine_covariate = RefineCovariate::tip_distance; });
   v.emplace_back("gb=contacts 0.00 + covariate none", [](P& p) {  // the defaults before 2026-12-22e
@@ -505,6 +594,7 @@ int main(int argc, char** argv) {
   std::uint64_t synth_seed = 7;
   double synth_variation = 1.0;  // SynthFamilyParams::variation
   bool ablation = false, diagnostics = false;
+  std::string diagnose_variant;  // an ablation variant's name: diagnose with its parameters
   std::string only;  // run only the ablation variants whose name starts with this
   PipelineParams base;
   for (int i = 1; i < argc; ++i) {
@@ -525,6 +615,10 @@ int main(int argc, char** argv) {
     else if (a == "--synth-variation") synth_variation = std::stod(next());
     else if (a == "--ablation") ablation = true;
     else if (a == "--diagnose") diagnostics = true;
+    else if (a == "--diagnose-variant") {
+      diagnostics = true;
+      diagnose_variant = next();
+    }
     else if (a == "--kernel") {
       const std::string k = next();
       base.cluster.kernel = k == "paper_linear" ? AffinityKernel::paper_linear
@@ -537,7 +631,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: cosk_results [--data DIR] [--work DIR] [--families a,b] "
                    "[--max-shapes N] [--synth-count N] [--synth-seed S] [--synth-variation V] [--method mcf|contraction] [--kernel K] [--ablation [--only PREFIX]] "
-                   "[--diagnose]\n");
+                   "[--diagnose | --diagnose-variant NAME]\n");
       return 2;
     }
   }
@@ -549,7 +643,7 @@ int main(int argc, char** argv) {
       if (name == "quadruped" || name == "humanoid") {
         fam = load_synth(*synth_family_from_string(name), synth_count, synth_seed, synth_variation,
                          base);
-      } else if (name == "chairs") {
+      } else if (name == "chairs" || name == "tele-aliens") {
         fam = load_coseg(name, data, work, max_shapes, base);
       } else {
         fam = load_psb(name, data, work, max_shapes, base);
@@ -561,7 +655,12 @@ int main(int argc, char** argv) {
       }
       PipelineParams p = base;
       p.parts = fam.parts;
-      if (diagnostics) diagnose(fam, p);
+      if (diagnostics) {
+        PipelineParams d = p;
+        for (const auto& [variant, change] : ablation_variants())
+          if (variant == diagnose_variant) change(d);
+        diagnose(fam, d);
+      }
       print_row(fam.name, fam.consistent ? "default" : "default (proxy)", fam, evaluate(fam, p));
       if (!ablation) continue;
       for (const auto& [variant, change] : ablation_variants()) {

@@ -55,6 +55,7 @@ struct RunOptions {
   std::string up = "y";  // up axis of the family, for the geodesic-distance-to-base descriptor
   bool no_refine = false;  // the paper's plain AASC + k-means, without refine_clusters
   std::string refine_covariate = "auto";  // auto | none | tip (RefineCovariate)
+  double covariance_pooling = ClusterParams{}.refinement.covariance_pooling;
   std::size_t max_faces = 0;
   int max_in_flight = 0;
   std::string engine = "graph";
@@ -288,6 +289,7 @@ int run(const RunOptions& options) {
   params.cluster.refine_covariate = options.refine_covariate == "tip"    ? RefineCovariate::tip_distance
                                     : options.refine_covariate == "none" ? RefineCovariate::none
                                                                          : RefineCovariate::automatic;
+  params.cluster.refinement.covariance_pooling = options.covariance_pooling;
   params.cache_dir = options.cache;
   if (options.max_faces > 0) params.read.max_faces = options.max_faces;
 
@@ -385,6 +387,12 @@ void register_run(CLI::App& app, Action& selected) {
                   "skeletons have a loop (chair frames: there a leg and the seat would merge); "
                   "'none': plain Gaussians (bench/ACCURACY.md)")
       ->check(CLI::IsMember({"auto", "none", "tip"}))
+      ->capture_default_str();
+  sub->add_option("--covariance-pooling", options->covariance_pooling,
+                  "shrink each cluster's covariance in the refinement toward the pooled one, by "
+                  "this many mean-sized clusters of pseudo-rows (0: own covariances; small parts "
+                  "then need more edges than the features have dimensions)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")

@@ -154,17 +154,19 @@ TEST(FamilyAccuracy, GaussianRefinementRaisesSyntheticAccuracy) {
 }
 
 // Issue 5's test "on a synthetic quadruped family the clusters match the true parts" with what
-// holds today: measured purity 0.840 on these 4 shapes (0.791 before the ground contacts and the
-// tip covariate; a single cluster would have the largest part's share, about 0.41).
+// holds today: measured purity 0.821 on these 4 shapes (0.840 without the pooled covariances,
+// 0.791 before the ground contacts and the tip covariate; a single cluster would have the
+// largest part's share, about 0.41).
 TEST(FamilyAccuracy, SyntheticQuadrupedClustersAreMostlyPure) {
   const double purity = synthetic(SynthFamily::quadruped, 4).purity;
   EXPECT_GE(purity, 0.8) << "purity " << purity;
 }
 
-// Issue 5's goal, not met: purity >= 0.9 (measured 0.840). Even four identical copies of the
-// family's mean quadruped (variation 0) reach only 0.857 (0.843 before the contacts and the tip
-// covariate): the shortfall is in how the descriptors group one shape's edges (head and tail in
-// one cluster), not in the shapes' differences.
+// Issue 5's goal, not met: purity >= 0.9 (measured 0.821). Even four identical copies of the
+// family's mean quadruped (variation 0) reach only 0.854 (0.857 without the pooled covariances,
+// 0.843 before the contacts and the tip covariate): the shortfall is in how the descriptors
+// group one shape's edges (head and tail in one cluster, the legs in three), not in the shapes'
+// differences.
 TEST(FamilyAccuracy, DISABLED_SyntheticQuadrupedClustersAreNinetyPercentPure) {
   const double varied = synthetic(SynthFamily::quadruped, 4).purity;
   const double mean_shape = synthetic(SynthFamily::quadruped, 4, {}, 0.0).purity;
@@ -175,8 +177,9 @@ TEST(FamilyAccuracy, DISABLED_SyntheticQuadrupedClustersAreNinetyPercentPure) {
 // The ground contacts (GB) and the tip-distance covariate of the refinement are defaults
 // because together they model a limb: all its feet in the base, its descriptors' drift from tip
 // to torso in the cluster mean (bench/ACCURACY.md; 6 shapes, 4 seeds: quadrupeds 78.1 -> 84.9 %,
-// humanoids 84.9 -> 93.6 %). Here 4 shapes, seeds 3 and 9, measured: quadrupeds 0.747 -> 0.716
-// and 0.650 -> 0.860, humanoids 0.925 -> 0.946 and 0.754 -> 0.948 (mean gain 0.098).
+// humanoids 84.9 -> 93.6 %). Here 4 shapes, seeds 3 and 9, with the pooled covariances on both
+// sides, measured: quadrupeds 0.598 -> 0.844 and 0.608 -> 0.783, humanoids 0.855 -> 0.913 and
+// 0.635 -> 0.957 (mean gain 0.200).
 TEST(FamilyAccuracy, ContactsAndTipCovariateRaiseSyntheticAccuracy) {
   PipelineParams before;  // the defaults until 2026-12-22
   before.descriptors.gb.contact_band = 0.0;
@@ -189,8 +192,8 @@ TEST(FamilyAccuracy, ContactsAndTipCovariateRaiseSyntheticAccuracy) {
   EXPECT_GT(gain, 0.05);
 }
 
-// Goal of issue 6, not met yet (these 4 shapes: quadrupeds 0.716, humanoids 0.946; 6 shapes, 4 seeds:
-// quadrupeds 83.2-87.2 %, humanoids 84.2-97.8 %).
+// Goal of issue 6, not met yet (these 4 shapes: quadrupeds 0.844, humanoids 0.913; 6 shapes, 4 seeds:
+// quadrupeds 82.6-86.1 %, humanoids 93.2-97.9 %).
 TEST(FamilyAccuracy, DISABLED_SyntheticFamiliesReachNinetyFivePercent) {
   EXPECT_GE(synthetic(SynthFamily::quadruped, 4).accuracy, 0.95);
   EXPECT_GE(synthetic(SynthFamily::humanoid, 4).accuracy, 0.95);

@@ -90,10 +90,19 @@ if(NOT covariate STREQUAL "none" OR NOT used STREQUAL "OFF")
   message(FATAL_ERROR "family.json refine_covariate = ${covariate}, tip_covariate = ${used} "
                       "with --refine-covariate none")
 endif()
-run(0 run "${DIR}/family" --parts 4 --seed 2 --refine-covariate tip --out "${DIR}/run_tip")
+# --covariance-pooling: 1 by default, recorded in family.json; a negative value is a usage error.
+string(JSON pooling GET "${json}" parameters covariance_pooling)
+if(NOT pooling EQUAL 1)
+  message(FATAL_ERROR "family.json covariance_pooling = ${pooling}, expected 1 by default")
+endif()
+run(0 run "${DIR}/family" --parts 4 --seed 2 --refine-covariate tip --covariance-pooling 0
+    --out "${DIR}/run_tip")
 file(READ "${DIR}/run_tip/family.json" tip_json)
 string(JSON covariate GET "${tip_json}" parameters refine_covariate)
-if(NOT covariate STREQUAL "tip_distance")
-  message(FATAL_ERROR "family.json refine_covariate = ${covariate} with --refine-covariate tip")
+string(JSON pooling GET "${tip_json}" parameters covariance_pooling)
+if(NOT covariate STREQUAL "tip_distance" OR NOT pooling EQUAL 0)
+  message(FATAL_ERROR "family.json refine_covariate = ${covariate}, covariance_pooling = ${pooling} "
+                      "with --refine-covariate tip --covariance-pooling 0")
 endif()
 run(2 run "${DIR}/family" --parts 4 --refine-covariate bogus --out "${DIR}/run_bogus")
+run(2 run "${DIR}/family" --parts 4 --covariance-pooling -1 --out "${DIR}/run_bogus")

@@ -382,3 +382,31 @@ TEST(RefineClusters, ClassificationLikelihoodIsTheSumOfOwnClusterLogDensities) {
   EXPECT_NEAR(classification_log_likelihood(x, bayes, 2, {.regularisation = reg}), expected,
               1e-9 * std::abs(expected));
 }
+
+// A part with fewer edges than the features have dimensions (a head of 4 edges per shape, 15
+// quartile features) has no covariance of its own. Shrinking every covariance toward the
+// pooled within-cluster covariance (Friedman 1989) lets it be fitted; without pooling the
+// refinement cannot fit it and keeps the start.
+TEST(RefineClusters, PoolingFitsAClusterSmallerThanItsDimension) {
+  constexpr int p = 12, big = 300, small = 8;  // small < p + 1
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd x(big + small, p);
+  Eigen::VectorXi truth = Eigen::VectorXi::Zero(big + small);
+  for (int i = 0; i < big + small; ++i)
+    for (int j = 0; j < p; ++j) x(i, j) = unit(rng) + (i >= big ? 2.5 : 0.0);
+  truth.tail(small).setOnes();
+  Eigen::VectorXi start = truth;  // two of the small cluster's rows start in the big one
+  start(big) = start(big + 1) = 0;
+  start(2) = start(3) = 1;  // and two of the big one's in the small one
+  const Eigen::VectorXi alone = refine_clusters(x, start, 2);
+  EXPECT_EQ(alone, start) << "without pooling a cluster of 8 rows in 12 dimensions is not fitted";
+  const Eigen::VectorXi pooled = refine_clusters(x, start, 2, {.covariance_pooling = 1.0});
+  EXPECT_EQ(pooled, truth);
+  const MixtureFit mixture = mixture_em(x, pooled, 2, {.covariance_pooling = 1.0});
+  EXPECT_EQ(mixture.labels, truth);
+  EXPECT_TRUE(std::isfinite(classification_log_likelihood(x, truth, 2, {.covariance_pooling = 1.0})));
+  EXPECT_EQ(classification_log_likelihood(x, truth, 2), -std::numeric_limits<double>::infinity());
+  EXPECT_THROW(refine_clusters(x, start, 2, {.covariance_pooling = -1.0}), InvalidInput);
+  EXPECT_THROW(refine_clusters(x, start, 2, {.covariance_pooling = std::nan("")}), InvalidInput);
+}

@@ -73,8 +73,9 @@ void check_refine_inputs(const char* who, const Eigen::MatrixXd& features, const
   if (!covariates.allFinite()) throw InvalidInput(name + ": non-finite covariates");
   if (params.max_iterations < 0 || !(params.regularisation > 0) ||
       !std::isfinite(params.regularisation) || params.mixture_iterations < 0 ||
-      !(params.mixture_tolerance >= 0) || !(params.covariate_ridge >= 0) || !std::isfinite(params.covariate_ridge))
-    throw InvalidInput(name + ": iterations must be >= 0, regularisation > 0, tolerance and covariate_ridge >= 0");
+      !(params.mixture_tolerance >= 0) || !(params.covariate_ridge >= 0) || !std::isfinite(params.covariate_ridge) ||
+      !(params.covariance_pooling >= 0) || !std::isfinite(params.covariance_pooling))
+    throw InvalidInput(name + ": iterations must be >= 0, regularisation > 0, tolerance, covariate_ridge and covariance_pooling >= 0");
 }
 
 /// A Gaussian component: mean (or, with covariates, regression coefficients), Cholesky factor
@@ -138,17 +139,20 @@ Eigen::MatrixXd regression_coefficients(const Eigen::MatrixXd& features, const E
 
 /// Components fitted to responsibilities `R` (#rows x clusters), or nothing when a component's
 /// weight is below `min_weight` rows. With covariates (`design` non-empty) every component's
-/// mean is a weighted least-squares regression on them.
+/// mean is a weighted least-squares regression on them. With `params.covariance_pooling` = k > 0
+/// every covariance is shrunk toward the pooled within-cluster covariance, as if k rows of it
+/// were added: (w_c S_c + k S_pool) / (w_c + k).
 std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& features,
                                                      const Eigen::MatrixXd& design,
-                                                     const Eigen::MatrixXd& R, double regularisation,
-                                                     double min_weight, double ridge) {
+                                                     const Eigen::MatrixXd& R,
+                                                     const RefineClustersParams& params,
+                                                     double min_weight) {
   const Eigen::Index n = features.rows();
   const Eigen::VectorXd weight = R.colwise().sum().transpose();
   for (Eigen::Index c = 0; c < R.cols(); ++c)
     if (!(weight(c) >= min_weight)) return std::nullopt;
   std::vector<Component> out(static_cast<size_t>(R.cols()));
-  std::vector<char> failed(out.size(), 0);
+  std::vector<Eigen::MatrixXd> scatter(out.size());
   // components are independent: one task each, the same values at any thread count
   cosk::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t c = range.begin(); c < range.end(); ++c) {
@@ -158,18 +162,32 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
       if (design.cols() == 0) {
         g.mean = (R.col(col).transpose() * features) / w;
       } else {
-        g.coefficients = regression_coefficients(features, design, R.col(col), w, ridge);
+        g.coefficients = regression_coefficients(features, design, R.col(col), w, params.covariate_ridge);
       }
       const Eigen::MatrixXd centred = residuals(g, features, design);
-      Eigen::MatrixXd S = centred.transpose() * (centred.array().colwise() * R.col(col).array()).matrix() / w;
-      S.diagonal().array() += regularisation;
+      scatter[c] = centred.transpose() * (centred.array().colwise() * R.col(col).array()).matrix();
+    }
+  });
+  Eigen::MatrixXd pooled = Eigen::MatrixXd::Zero(features.cols(), features.cols());
+  if (params.covariance_pooling > 0) {
+    for (const Eigen::MatrixXd& S : scatter) pooled += S;  // in component order: deterministic
+    pooled /= weight.sum();
+  }
+  std::vector<char> failed(out.size(), 0);
+  cosk::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t c = range.begin(); c < range.end(); ++c) {
+      const double w = weight(static_cast<Eigen::Index>(c));
+      // pseudo-rows, relative to the mean cluster weight
+      const double k = params.covariance_pooling * weight.sum() / static_cast<double>(weight.size());
+      Eigen::MatrixXd S = (scatter[c] + k * pooled) / (w + k);
+      S.diagonal().array() += params.regularisation;
       const Eigen::LLT<Eigen::MatrixXd> llt(S);
       if (llt.info() != Eigen::Success || !S.allFinite()) {
         failed[c] = 1;
         continue;
       }
-      g.lower = llt.matrixL();
-      g.constant = std::log(w / static_cast<double>(n)) - g.lower.diagonal().array().log().sum();
+      out[c].lower = llt.matrixL();
+      out[c].constant = std::log(w / static_cast<double>(n)) - out[c].lower.diagonal().array().log().sum();
     }
   });
   for (char f : failed)
@@ -182,8 +200,11 @@ double half_log_2pi(Eigen::Index p) {
   return 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
 }
 
-/// Rows needed by a cluster for its covariance (and regression): p + 1 + q.
-Eigen::Index min_cluster_rows(const Eigen::MatrixXd& features, const Eigen::MatrixXd& covariates) {
+/// Rows needed by a cluster for its covariance (and regression): p + 1 + q; with a pooled
+/// covariance, for its mean (and regression) only: 2 + q.
+Eigen::Index min_cluster_rows(const Eigen::MatrixXd& features, const Eigen::MatrixXd& covariates,
+                              const RefineClustersParams& params) {
+  if (params.covariance_pooling > 0) return 2 + covariates.cols();
   return features.cols() + 1 + covariates.cols();
 }
 
@@ -239,7 +260,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
   const Eigen::Index n = features.rows();
   check_refine_inputs("refine_clusters", features, labels, clusters, params, covariates);
   const Eigen::MatrixXd design = design_matrix(covariates, n);
-  const Eigen::Index min_rows = min_cluster_rows(features, covariates);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params);
 
   Eigen::VectorXi current = labels;
   for (int it = 0; it < params.max_iterations; ++it) {
@@ -247,8 +268,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
     Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, clusters);
     for (Eigen::Index r = 0; r < n; ++r) one_hot(r, current(r)) = 1.0;
     const auto components =
-        fit_components(features, design, one_hot, params.regularisation, static_cast<double>(min_rows),
-                       params.covariate_ridge);
+        fit_components(features, design, one_hot, params, static_cast<double>(min_rows));
     if (!components) return renumber_by_first_row(current, clusters);
     // Assign: every row to its most likely cluster (ties: the lower index).
     Eigen::VectorXi next = row_argmax(log_weighted_densities(*components, features, design));
@@ -264,14 +284,14 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   check_refine_inputs("mixture_em", features, labels, clusters, params, covariates);
   const Eigen::Index n = features.rows(), p = features.cols();
   const Eigen::MatrixXd design = design_matrix(covariates, n);
-  const Eigen::Index min_rows = min_cluster_rows(features, covariates);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params);
   const double min_weight = static_cast<double>(min_rows);
   const double log_2pi_term = half_log_2pi(p);
 
   MixtureFit start{.labels = renumber_by_first_row(labels, clusters)};
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
-  auto components = fit_components(features, design, R, params.regularisation, min_weight, params.covariate_ridge);
+  auto components = fit_components(features, design, R, params, min_weight);
   if (!components) {  // a start cluster empty or too small for a covariance: never preferred
     start.log_likelihood = -std::numeric_limits<double>::infinity();
     return start;
@@ -297,7 +317,7 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   double best = start.log_likelihood, previous = start.log_likelihood;
   int best_iteration = 1;
   for (int it = 2; it <= params.mixture_iterations; ++it) {
-    components = fit_components(features, design, R, params.regularisation, min_weight, params.covariate_ridge);
+    components = fit_components(features, design, R, params, min_weight);
     if (!components) break;  // a component is fading away: keep the best valid mixture
     Eigen::MatrixXd next;
     const double total = e_step(*components, next);
@@ -328,7 +348,7 @@ double classification_log_likelihood(const Eigen::MatrixXd& features, const Eige
     ++size[static_cast<size_t>(labels(r))];
     if (Eigen::Index& c = column[static_cast<size_t>(labels(r))]; c < 0) c = used++;
   }
-  const Eigen::Index min_rows = min_cluster_rows(features, covariates);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params);
   if (std::any_of(size.begin(), size.end(), [&](Eigen::Index k) { return k > 0 && k < min_rows; }))
     return -std::numeric_limits<double>::infinity();
   if (n == 0) return 0.0;
@@ -336,7 +356,7 @@ double classification_log_likelihood(const Eigen::MatrixXd& features, const Eige
   for (Eigen::Index r = 0; r < n; ++r) one_hot(r, column[static_cast<size_t>(labels(r))]) = 1.0;
   const Eigen::MatrixXd design = design_matrix(covariates, n);
   const auto components =
-      fit_components(features, design, one_hot, params.regularisation, 1.0, params.covariate_ridge);
+      fit_components(features, design, one_hot, params, 1.0);
   const Eigen::MatrixXd ll = log_weighted_densities(*components, features, design);
   double total = 0.0;
   for (Eigen::Index r = 0; r < n; ++r) total += ll(r, column[static_cast<size_t>(labels(r))]);

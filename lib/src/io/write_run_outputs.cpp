@@ -66,6 +66,8 @@ nlohmann::json family_json(const FamilyResult& result, const PipelineParams& par
                          params.cluster.refine ? covariate_name(params.cluster.refine_covariate)
                                                : "none"},
                         {"gb_contact_band", params.descriptors.gb.contact_band}};
+  if (params.cluster.refine)
+    json["parameters"]["covariance_pooling"] = params.cluster.refinement.covariance_pooling;
   if (params.cluster.refine && params.cluster.refine_covariate != RefineCovariate::none)
     json["parameters"]["covariate_ridge"] = params.cluster.refinement.covariate_ridge;
   json["tip_covariate"] = result.clustering.tip_covariate;  // what the refinement modelled

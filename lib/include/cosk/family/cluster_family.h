@@ -70,8 +70,10 @@ struct ClusterParams {
   /// on per-edge features of the descriptors in use (`refine_features`) (not in the paper; see `refine_clusters`
   /// and `mixture_em` for why and bench/ACCURACY.md for the gain).
   bool refine = true;
-  /// Iterations, covariance regularisation, mixture-EM iterations (0: classification EM only)
-  RefineClustersParams refinement{};
+  /// Iterations, covariance regularisation and pooling, mixture-EM iterations (0:
+  /// classification EM only); the covariances are pooled with one mean cluster's weight
+  /// (`RefineClustersParams::covariance_pooling`)
+  RefineClustersParams refinement{.covariance_pooling = 1.0};
   /// The refinement's features (bench/ACCURACY.md: quartiles beat means on Plier, chairs and
   /// both synthetic families).
   RefineFeatures refine_features = RefineFeatures::quartiles;

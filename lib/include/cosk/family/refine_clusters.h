@@ -29,6 +29,21 @@ struct RefineClustersParams {
   /// ridge 0 / 0.01 / 0.03 / 0.1): Plier 93.1 / 92.0 / 85.5 / 84.9 %, the synthetic families'
   /// mean over four seeds 79.1 / 81.6 / 81.6 / -.
   double covariate_ridge = 0.01;
+  /// Shrinkage of every cluster's covariance toward the pooled within-cluster covariance
+  /// (regularised discriminant analysis, Friedman 1989): as if k = covariance_pooling x n / C
+  /// rows of the pooled covariance were added to the cluster's own, (w S + k S_pool) / (w + k)
+  /// for a cluster of weight w among n rows. 0: every cluster its own covariance, and a
+  /// cluster needs p + 1 + q rows; > 0: it needs 2 + q (its mean and regression).
+  ///
+  /// Why: a small part has fewer edges than the features have dimensions (the synthetic
+  /// quadruped's head: 4 edges per shape against 15 quartile features), so without pooling it
+  /// cannot be a cluster of its own, and a large part (the legs) takes its cluster instead.
+  /// `cluster_family` uses 1 (`ClusterParams::refinement`); measured there (bench/ACCURACY.md,
+  /// "Pooled covariances"), 0 / 1: synthetic quadrupeds of 4 shapes 71.6 / 84.4 %, of 20 shapes
+  /// 79.7 / 85.9 %; synthetic humanoids (6 shapes, 4 seeds) 93.6 / 96.0 %; Plier 92.0 / 93.3 %;
+  /// COSEG chairs 72.9 / 70.1 %. Larger values lose on Plier and on the Princeton proxies
+  /// (2: Ant 69.1 -> 50.5 %).
+  double covariance_pooling = 0.0;
 };
 
 /// Per-edge mean value of each descriptor: `rows` holds one edge per row, `descriptors` blocks
