@@ -1,5 +1,6 @@
 // Family clustering (affinities -> AASC -> k-means) on synthetic planted histograms of 2k, 20k
-// and 100k skeleton edges (100 edges per shape, 4 parts, one pure-noise descriptor), and the
+// and 100k skeleton edges (100 edges per shape, 4 parts, one pure-noise descriptor), with the
+// refinement's default covariance pooling (second argument 1) and without it (0), and the
 // affinity stage alone, dense vs kNN-sparse at 2k edges. Reports peak resident memory
 // (ru_maxrss, MiB) of the process after each case; CPU time is the whole process's (all threads).
 // Run in Release:
@@ -31,7 +32,9 @@ void BM_ClusterFamily(benchmark::State& state) {
   const cosk::test::PlantedFamily fam = family_of(static_cast<int>(state.range(0)));
   cosk::FamilyClustering fc;
   for (auto _ : state) {
-    fc = cosk::cluster_family(fam.shapes, {.parts = 4});
+    cosk::ClusterParams params{.parts = 4};
+    params.refinement.covariance_pooling = static_cast<double>(state.range(1));  // 0: baseline
+    fc = cosk::cluster_family(fam.shapes, params);
     benchmark::DoNotOptimize(fc.edge_labels.data());
   }
   std::vector<int> pred, truth;
@@ -47,9 +50,7 @@ void BM_ClusterFamily(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 BENCHMARK(BM_ClusterFamily)
-    ->Arg(2000)
-    ->Arg(20000)
-    ->Arg(100000)
+    ->ArgsProduct({{2000, 20000, 100000}, {1, 0}})  // edges; covariance pooling (default 1, or 0)
     ->Unit(benchmark::kSecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime()

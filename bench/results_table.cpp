@@ -282,7 +282,8 @@ Scores evaluate(const Family& fam, const PipelineParams& params) {
 
 // Search or model? The refinement's objective (mixture log-likelihood per edge) of the true
 // partition, of the chosen one and of the refinement run from the truth; then, per chosen and
-// per true cluster, its edges, mean tip distance and descriptor medians.
+// per true cluster, its edges, mean tip distance and descriptor medians. On the features of all
+// five descriptors (cluster_family uses those of `use_descriptor` and `refine_descriptor`).
 void explain_refinement(const Family& fam, const std::vector<EdgeHistograms>& hist,
                         const FamilyClustering& cl, const PipelineParams& params, int truth_labels) {
   const size_t n = fam.shapes.size();
@@ -290,7 +291,7 @@ void explain_refinement(const Family& fam, const std::vector<EdgeHistograms>& hi
   for (size_t i = 0; i < n; ++i) used += static_cast<Eigen::Index>(
       std::count(hist[i].empty.begin(), hist[i].empty.end(), false));
   Eigen::MatrixXd H(used, hist.front().H.cols());
-  Eigen::MatrixXd tip(cl.tip_covariate ? used : 0, 1);
+  Eigen::MatrixXd tip(cl.tip_covariate ? used : 0, cl.tip_covariate ? 1 : 0);
   Eigen::VectorXi truth(used), chosen(used);
   Eigen::VectorXd edge_area(used);
   Eigen::Index r = 0;
@@ -618,6 +619,12 @@ int main(int argc, char** argv) {
     else if (a == "--diagnose-variant") {
       diagnostics = true;
       diagnose_variant = next();
+      const auto variants = ablation_variants();
+      if (std::none_of(variants.begin(), variants.end(),
+                       [&](const auto& v) { return v.first == diagnose_variant; })) {
+        std::fprintf(stderr, "cosk_results: no ablation variant called '%s'\n", diagnose_variant.c_str());
+        return 2;
+      }
     }
     else if (a == "--kernel") {
       const std::string k = next();

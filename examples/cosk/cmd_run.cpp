@@ -30,6 +30,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -392,7 +394,15 @@ void register_run(CLI::App& app, Action& selected) {
                   "shrink each cluster's covariance in the refinement toward the pooled one, by "
                   "this many mean-sized clusters of pseudo-rows (0: own covariances; small parts "
                   "then need more edges than the features have dimensions)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Validator(
+          [](std::string& text) {  // NonNegativeNumber lets "nan" through
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= 0
+                       ? std::string()
+                       : "must be a finite number >= 0, not " + text;
+          },
+          "FINITE >= 0"))
       ->capture_default_str();
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")

@@ -363,24 +363,33 @@ TEST(RefineClusters, ClassificationLikelihoodIsTheSumOfOwnClusterLogDensities) {
   Eigen::VectorXi bayes;
   const Eigen::MatrixXd x = overlapping_clouds(bayes);
   const double reg = 1e-3;
-  double expected = 0.0;
+  const double n = static_cast<double>(x.rows());
+  std::vector<Eigen::MatrixXd> centred(2);
+  Eigen::MatrixXd pooled = Eigen::MatrixXd::Zero(2, 2);  // within-cluster scatter / n
   for (int c = 0; c < 2; ++c) {
     std::vector<Eigen::Index> rows;
     for (Eigen::Index r = 0; r < x.rows(); ++r)
       if (bayes(r) == c) rows.push_back(r);
     const Eigen::MatrixXd xc = x(rows, Eigen::all);
-    const Eigen::RowVectorXd mean = xc.colwise().mean();
-    const Eigen::MatrixXd d = xc.rowwise() - mean;
-    const Eigen::MatrixXd cov = d.transpose() * d / static_cast<double>(rows.size()) +
-                                reg * Eigen::MatrixXd::Identity(2, 2);
-    const Eigen::MatrixXd inverse = cov.inverse();
-    const double prior = static_cast<double>(rows.size()) / static_cast<double>(x.rows());
-    for (Eigen::Index i = 0; i < d.rows(); ++i)
-      expected += std::log(prior) - std::log(2.0 * 3.14159265358979323846) -
-                  0.5 * std::log(cov.determinant()) - 0.5 * d.row(i) * inverse * d.row(i).transpose();
+    centred[c] = xc.rowwise() - xc.colwise().mean();
+    pooled += centred[c].transpose() * centred[c] / n;
   }
-  EXPECT_NEAR(classification_log_likelihood(x, bayes, 2, {.regularisation = reg}), expected,
-              1e-9 * std::abs(expected));
+  // With pooling s, each covariance takes k = s n / C pseudo-rows of the pooled one.
+  for (const double pooling : {0.0, 0.5, 4.0}) {
+    double expected = 0.0;
+    for (int c = 0; c < 2; ++c) {
+      const Eigen::MatrixXd& d = centred[c];
+      const double size = static_cast<double>(d.rows()), k = pooling * n / 2.0;
+      const Eigen::MatrixXd cov = (d.transpose() * d + k * pooled) / (size + k) +
+                                  reg * Eigen::MatrixXd::Identity(2, 2);
+      const Eigen::MatrixXd inverse = cov.inverse();
+      for (Eigen::Index i = 0; i < d.rows(); ++i)
+        expected += std::log(size / n) - std::log(2.0 * 3.14159265358979323846) -
+                    0.5 * std::log(cov.determinant()) - 0.5 * d.row(i) * inverse * d.row(i).transpose();
+    }
+    EXPECT_NEAR(classification_log_likelihood(x, bayes, 2, {.regularisation = reg, .covariance_pooling = pooling}),
+                expected, 1e-9 * std::abs(expected)) << "pooling " << pooling;
+  }
 }
 
 // A part with fewer edges than the features have dimensions (a head of 4 edges per shape, 15
@@ -403,10 +412,34 @@ TEST(RefineClusters, PoolingFitsAClusterSmallerThanItsDimension) {
   EXPECT_EQ(alone, start) << "without pooling a cluster of 8 rows in 12 dimensions is not fitted";
   const Eigen::VectorXi pooled = refine_clusters(x, start, 2, {.covariance_pooling = 1.0});
   EXPECT_EQ(pooled, truth);
-  const MixtureFit mixture = mixture_em(x, pooled, 2, {.covariance_pooling = 1.0});
+  const MixtureFit mixture = mixture_em(x, start, 2, {.covariance_pooling = 1.0});
   EXPECT_EQ(mixture.labels, truth);
   EXPECT_TRUE(std::isfinite(classification_log_likelihood(x, truth, 2, {.covariance_pooling = 1.0})));
   EXPECT_EQ(classification_log_likelihood(x, truth, 2), -std::numeric_limits<double>::infinity());
   EXPECT_THROW(refine_clusters(x, start, 2, {.covariance_pooling = -1.0}), InvalidInput);
   EXPECT_THROW(refine_clusters(x, start, 2, {.covariance_pooling = std::nan("")}), InvalidInput);
+  // the pseudo-rows count toward the p + 1 rows: with k = 0.02 x 308 / 2 = 3 of them a cluster
+  // needs 10 rows of its own, so the 8-row cluster is not fitted; infinite pooling is one
+  // shared covariance
+  EXPECT_EQ(refine_clusters(x, start, 2, {.covariance_pooling = 0.02}), start);
+  EXPECT_EQ(refine_clusters(x, start, 2, {.covariance_pooling = std::numeric_limits<double>::infinity()}),
+            truth);
+}
+
+// With covariates a pooled cluster needs 2 + q rows of its own: 3 rows with one covariate are
+// scored, 2 are not.
+TEST(RefineClusters, PooledClustersNeedTheirRegressionsRows) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd x(43, 4), t(43, 1);
+  Eigen::VectorXi labels = Eigen::VectorXi::Zero(43);
+  for (int i = 0; i < 43; ++i) {
+    t(i, 0) = 0.02 * i;
+    for (int j = 0; j < 4; ++j) x(i, j) = unit(rng) + (i >= 40 ? 5.0 : 0.0);
+  }
+  labels.tail(3).setOnes();
+  const RefineClustersParams pooled{.covariance_pooling = 1.0};
+  EXPECT_TRUE(std::isfinite(classification_log_likelihood(x, labels, 2, pooled, t)));
+  labels(40) = 0;
+  EXPECT_EQ(classification_log_likelihood(x, labels, 2, pooled, t), -std::numeric_limits<double>::infinity());
 }

@@ -74,7 +74,7 @@ void check_refine_inputs(const char* who, const Eigen::MatrixXd& features, const
   if (params.max_iterations < 0 || !(params.regularisation > 0) ||
       !std::isfinite(params.regularisation) || params.mixture_iterations < 0 ||
       !(params.mixture_tolerance >= 0) || !(params.covariate_ridge >= 0) || !std::isfinite(params.covariate_ridge) ||
-      !(params.covariance_pooling >= 0) || !std::isfinite(params.covariance_pooling))
+      !(params.covariance_pooling >= 0))  // NaN fails too; infinity: one shared covariance
     throw InvalidInput(name + ": iterations must be >= 0, regularisation > 0, tolerance, covariate_ridge and covariance_pooling >= 0");
 }
 
@@ -139,14 +139,14 @@ Eigen::MatrixXd regression_coefficients(const Eigen::MatrixXd& features, const E
 
 /// Components fitted to responsibilities `R` (#rows x clusters), or nothing when a component's
 /// weight is below `min_weight` rows. With covariates (`design` non-empty) every component's
-/// mean is a weighted least-squares regression on them. With `params.covariance_pooling` = k > 0
-/// every covariance is shrunk toward the pooled within-cluster covariance, as if k rows of it
-/// were added: (w_c S_c + k S_pool) / (w_c + k).
+/// mean is a weighted least-squares regression on them. With `pseudo_rows` = k > 0 every
+/// covariance is shrunk toward the pooled within-cluster covariance, as if k rows of it were
+/// added: (1 - l) S_c + l S_pool with l = k / (w_c + k) (finite for any k, infinity included).
 std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& features,
                                                      const Eigen::MatrixXd& design,
                                                      const Eigen::MatrixXd& R,
                                                      const RefineClustersParams& params,
-                                                     double min_weight) {
+                                                     double min_weight, double pseudo_rows) {
   const Eigen::Index n = features.rows();
   const Eigen::VectorXd weight = R.colwise().sum().transpose();
   for (Eigen::Index c = 0; c < R.cols(); ++c)
@@ -169,7 +169,7 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
     }
   });
   Eigen::MatrixXd pooled = Eigen::MatrixXd::Zero(features.cols(), features.cols());
-  if (params.covariance_pooling > 0) {
+  if (pseudo_rows > 0) {
     for (const Eigen::MatrixXd& S : scatter) pooled += S;  // in component order: deterministic
     pooled /= weight.sum();
   }
@@ -177,9 +177,8 @@ std::optional<std::vector<Component>> fit_components(const Eigen::MatrixXd& feat
   cosk::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t c = range.begin(); c < range.end(); ++c) {
       const double w = weight(static_cast<Eigen::Index>(c));
-      // pseudo-rows, relative to the mean cluster weight
-      const double k = params.covariance_pooling * weight.sum() / static_cast<double>(weight.size());
-      Eigen::MatrixXd S = (scatter[c] + k * pooled) / (w + k);
+      const double pooled_share = pseudo_rows > 0 ? 1.0 / (1.0 + w / pseudo_rows) : 0.0;
+      Eigen::MatrixXd S = (1.0 - pooled_share) * (scatter[c] / w) + pooled_share * pooled;
       S.diagonal().array() += params.regularisation;
       const Eigen::LLT<Eigen::MatrixXd> llt(S);
       if (llt.info() != Eigen::Success || !S.allFinite()) {
@@ -200,12 +199,22 @@ double half_log_2pi(Eigen::Index p) {
   return 0.5 * static_cast<double>(p) * std::log(2.0 * 3.14159265358979323846);
 }
 
-/// Rows needed by a cluster for its covariance (and regression): p + 1 + q; with a pooled
-/// covariance, for its mean (and regression) only: 2 + q.
+/// Pseudo-rows of the pooled covariance per cluster: `covariance_pooling` x the mean cluster
+/// weight n / C.
+double pooling_rows(const RefineClustersParams& params, Eigen::Index rows, int clusters) {
+  return params.covariance_pooling * static_cast<double>(rows) / static_cast<double>(clusters);
+}
+
+/// Rows a cluster needs: with its pseudo-rows k of the pooled covariance, p + 1 + q in all for a
+/// covariance and its regression, and at least 2 + q of its own (the regression's 1 + q
+/// coefficients and one residual). Without pooling: p + 1 + q.
 Eigen::Index min_cluster_rows(const Eigen::MatrixXd& features, const Eigen::MatrixXd& covariates,
-                              const RefineClustersParams& params) {
-  if (params.covariance_pooling > 0) return 2 + covariates.cols();
-  return features.cols() + 1 + covariates.cols();
+                              const RefineClustersParams& params, Eigen::Index rows, int clusters) {
+  const Eigen::Index q = covariates.cols(), full = features.cols() + 1 + q;
+  const double k = pooling_rows(params, rows, clusters);
+  if (!(k >= 1)) return full;
+  if (!(k < static_cast<double>(full))) return 2 + q;
+  return std::max<Eigen::Index>(2 + q, full - static_cast<Eigen::Index>(std::floor(k)));
 }
 
 }  // namespace
@@ -260,7 +269,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
   const Eigen::Index n = features.rows();
   check_refine_inputs("refine_clusters", features, labels, clusters, params, covariates);
   const Eigen::MatrixXd design = design_matrix(covariates, n);
-  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params, n, clusters);
 
   Eigen::VectorXi current = labels;
   for (int it = 0; it < params.max_iterations; ++it) {
@@ -268,7 +277,8 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
     Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, clusters);
     for (Eigen::Index r = 0; r < n; ++r) one_hot(r, current(r)) = 1.0;
     const auto components =
-        fit_components(features, design, one_hot, params, static_cast<double>(min_rows));
+        fit_components(features, design, one_hot, params, static_cast<double>(min_rows),
+                       pooling_rows(params, n, clusters));
     if (!components) return renumber_by_first_row(current, clusters);
     // Assign: every row to its most likely cluster (ties: the lower index).
     Eigen::VectorXi next = row_argmax(log_weighted_densities(*components, features, design));
@@ -284,14 +294,14 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   check_refine_inputs("mixture_em", features, labels, clusters, params, covariates);
   const Eigen::Index n = features.rows(), p = features.cols();
   const Eigen::MatrixXd design = design_matrix(covariates, n);
-  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params, n, clusters);
   const double min_weight = static_cast<double>(min_rows);
   const double log_2pi_term = half_log_2pi(p);
 
   MixtureFit start{.labels = renumber_by_first_row(labels, clusters)};
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
-  auto components = fit_components(features, design, R, params, min_weight);
+  auto components = fit_components(features, design, R, params, min_weight, pooling_rows(params, n, clusters));
   if (!components) {  // a start cluster empty or too small for a covariance: never preferred
     start.log_likelihood = -std::numeric_limits<double>::infinity();
     return start;
@@ -317,7 +327,7 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   double best = start.log_likelihood, previous = start.log_likelihood;
   int best_iteration = 1;
   for (int it = 2; it <= params.mixture_iterations; ++it) {
-    components = fit_components(features, design, R, params, min_weight);
+    components = fit_components(features, design, R, params, min_weight, pooling_rows(params, n, clusters));
     if (!components) break;  // a component is fading away: keep the best valid mixture
     Eigen::MatrixXd next;
     const double total = e_step(*components, next);
@@ -348,7 +358,7 @@ double classification_log_likelihood(const Eigen::MatrixXd& features, const Eige
     ++size[static_cast<size_t>(labels(r))];
     if (Eigen::Index& c = column[static_cast<size_t>(labels(r))]; c < 0) c = used++;
   }
-  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params);
+  const Eigen::Index min_rows = min_cluster_rows(features, covariates, params, n, clusters);
   if (std::any_of(size.begin(), size.end(), [&](Eigen::Index k) { return k > 0 && k < min_rows; }))
     return -std::numeric_limits<double>::infinity();
   if (n == 0) return 0.0;
@@ -356,7 +366,7 @@ double classification_log_likelihood(const Eigen::MatrixXd& features, const Eige
   for (Eigen::Index r = 0; r < n; ++r) one_hot(r, column[static_cast<size_t>(labels(r))]) = 1.0;
   const Eigen::MatrixXd design = design_matrix(covariates, n);
   const auto components =
-      fit_components(features, design, one_hot, params, 1.0);
+      fit_components(features, design, one_hot, params, 1.0, pooling_rows(params, n, clusters));
   const Eigen::MatrixXd ll = log_weighted_densities(*components, features, design);
   double total = 0.0;
   for (Eigen::Index r = 0; r < n; ++r) total += ll(r, column[static_cast<size_t>(labels(r))]);

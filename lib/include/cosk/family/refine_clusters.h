@@ -32,17 +32,20 @@ struct RefineClustersParams {
   /// Shrinkage of every cluster's covariance toward the pooled within-cluster covariance
   /// (regularised discriminant analysis, Friedman 1989): as if k = covariance_pooling x n / C
   /// rows of the pooled covariance were added to the cluster's own, (w S + k S_pool) / (w + k)
-  /// for a cluster of weight w among n rows. 0: every cluster its own covariance, and a
-  /// cluster needs p + 1 + q rows; > 0: it needs 2 + q (its mean and regression).
+  /// for a cluster of weight w among n rows (for a cluster of mean weight, a share
+  /// pooling / (1 + pooling) is pooled). 0: every cluster its own covariance, and a cluster
+  /// needs p + 1 + q rows; > 0: the k pseudo-rows count toward them, down to 2 + q rows of its
+  /// own (its regression's 1 + q coefficients and one residual); infinity: one covariance
+  /// shared by all clusters (linear discriminant analysis).
   ///
   /// Why: a small part has fewer edges than the features have dimensions (the synthetic
   /// quadruped's head: 4 edges per shape against 15 quartile features), so without pooling it
   /// cannot be a cluster of its own, and a large part (the legs) takes its cluster instead.
   /// `cluster_family` uses 1 (`ClusterParams::refinement`); measured there (bench/ACCURACY.md,
-  /// "Pooled covariances"), 0 / 1: synthetic quadrupeds of 4 shapes 71.6 / 84.4 %, of 20 shapes
-  /// 79.7 / 85.9 %; synthetic humanoids (6 shapes, 4 seeds) 93.6 / 96.0 %; Plier 92.0 / 93.3 %;
-  /// COSEG chairs 72.9 / 70.1 %. Larger values lose on Plier and on the Princeton proxies
-  /// (2: Ant 69.1 -> 50.5 %).
+  /// "Pooled covariances"), 0 / 1: synthetic quadrupeds of 4 shapes (seeds 3, 9) 71.6 / 84.4 %
+  /// and 86.0 / 78.3 %, of 20 shapes 79.7 / 85.9 %; synthetic humanoids (6 shapes, 4 seeds)
+  /// 93.6 / 96.0 %; Plier 92.0 / 93.3 %; COSEG chairs 72.9 / 70.1 %. 2 loses on the Princeton
+  /// proxies (Ant 69.1 -> 50.5 %), 4 on Plier (82.1 %).
   double covariance_pooling = 0.0;
 };
 
@@ -79,15 +82,16 @@ Eigen::MatrixXd histogram_quantiles(const Eigen::MatrixXd& rows, int descriptors
 /// accuracy up on every family tried.
 ///
 /// A cluster never vanishes: when an update would leave a cluster with fewer rows than the
-/// feature dimension + 1 + q (too few for a covariance and its regression), refinement stops at
-/// the last partition.
+/// feature dimension + 1 + q (too few for a covariance and its regression; with
+/// `covariance_pooling`, its pseudo-rows count toward that, down to 2 + q rows of its own),
+/// refinement stops at the last partition.
 /// Labels are renumbered by first row, as `kmeans` numbers them. Deterministic: the result does
 /// not depend on the thread count.
 ///
 /// With `covariates` (`#rows x q`, q >= 1; e.g. `edge_tip_distance`), every cluster's mean is
 /// a linear function of them (weighted least squares), so a part whose descriptors drift along
 /// a known coordinate is one cluster with a trend, not an elongated cloud; clusters then need
-/// p + 1 + q rows.
+/// p + 1 + q rows (fewer with pooling, as above).
 ///
 /// \param features `#rows x p` (e.g. `histogram_means`), finite
 /// \param labels `#rows` initial cluster of each row, in [0, clusters)
@@ -119,8 +123,8 @@ struct MixtureFit {
 /// consistent labels loses.
 ///
 /// The start partition comes back (with `iterations` = 0) when `mixture_iterations` is 0 or the
-/// fitted mixture would leave a component with fewer most-probable rows than the feature
-/// dimension + 1 + q (no cluster vanishes); its score is then the likelihood of the mixture
+/// fitted mixture would leave a component with fewer most-probable rows than a cluster needs
+/// (`refine_clusters`; no cluster vanishes); its score is then the likelihood of the mixture
 /// fitted to it, or, when a start cluster is itself empty or too small for a covariance,
 /// -infinity: such a start is never preferred to one the refinement can fit. Deterministic: the
 /// same values at any thread count.
@@ -137,8 +141,8 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
 /// the same scale as `MixtureFit::log_likelihood` (the -p/2 log(2 pi) per row included); empty
 /// clusters add nothing. Used to choose among refinements from several starts.
 ///
-/// A non-empty cluster with fewer rows than its covariance and regression need (p + 1 + q) gives
-/// -infinity: its covariance would be degenerate, held up by the regularisation only, so the
+/// A non-empty cluster with fewer rows than its covariance and regression need (p + 1 + q, fewer
+/// with pooling: see `refine_clusters`) gives -infinity: its covariance would be degenerate, held up by the regularisation only, so the
 /// partition is not comparable with the ones the refinement fits.
 /// \throws InvalidInput like `refine_clusters`
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
