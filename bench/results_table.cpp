@@ -284,8 +284,12 @@ Scores evaluate(const Family& fam, const PipelineParams& params) {
 // partition, of the chosen one and of the refinement run from the truth; then, per chosen and
 // per true cluster, its edges, mean tip distance and descriptor medians. On the features of all
 // five descriptors (cluster_family uses those of `use_descriptor` and `refine_descriptor`).
+// `edge_truth` / `edge_area`: per shape and edge, its majority truth label and its share of the
+// shape's area (as `diagnose` computes them).
 void explain_refinement(const Family& fam, const std::vector<EdgeHistograms>& hist,
-                        const FamilyClustering& cl, const PipelineParams& params, int truth_labels) {
+                        const std::vector<Eigen::VectorXi>& edge_truth,
+                        const std::vector<Eigen::VectorXd>& edge_share, const FamilyClustering& cl,
+                        const PipelineParams& params, int truth_labels) {
   const size_t n = fam.shapes.size();
   Eigen::Index used = 0;
   for (size_t i = 0; i < n; ++i) used += static_cast<Eigen::Index>(
@@ -295,22 +299,16 @@ void explain_refinement(const Family& fam, const std::vector<EdgeHistograms>& hi
   Eigen::VectorXi truth(used), chosen(used);
   Eigen::VectorXd edge_area(used);
   Eigen::Index r = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const Shape& s = fam.shapes[i];
-    const Eigen::Index E = s.skeleton.edges.rows();
-    Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(E, truth_labels);
-    for (Eigen::Index f = 0; f < s.mesh.F.rows(); ++f)
-      if (s.truth(f) >= 0) votes(s.skeleton.face_to_edge(f), s.truth(f)) += s.area(f);
-    for (Eigen::Index e = 0; e < E; ++e) {
+  for (size_t i = 0; i < n; ++i)
+    for (Eigen::Index e = 0; e < hist[i].H.rows(); ++e) {
       if (hist[i].empty[static_cast<size_t>(e)]) continue;
       H.row(r) = hist[i].H.row(e);
       if (cl.tip_covariate) tip(r, 0) = hist[i].tip_distance(e);
-      votes.row(e).maxCoeff(&truth(r));
-      edge_area(r) = votes.row(e).sum() / s.area.sum();
+      truth(r) = edge_truth[i](e);
+      edge_area(r) = edge_share[i](e);
       chosen(r) = cl.edge_labels[i](e);
       ++r;
     }
-  }
   const int bins = hist.front().bins;
   const Eigen::MatrixXd features = params.cluster.refine_features == RefineFeatures::quartiles
       ? histogram_quantiles(H, descriptor_count, bins, {0.25, 0.5, 0.75})
@@ -357,7 +355,8 @@ void explain_refinement(const Family& fam, const std::vector<EdgeHistograms>& hi
 void diagnose(const Family& fam, const PipelineParams& params) {
   const PipelineSteps steps = default_pipeline_steps(params);
   const size_t n = fam.shapes.size();
-  std::vector<Eigen::VectorXi> oracle(n);
+  std::vector<Eigen::VectorXi> oracle(n), edge_truths(n);
+  std::vector<Eigen::VectorXd> edge_shares(n);
   struct EdgeRow { int shape; int truth; double area; Eigen::RowVectorXd cdf; };
   std::vector<EdgeRow> rows;
   int truth_labels = 0;
@@ -374,8 +373,10 @@ void diagnose(const Family& fam, const PipelineParams& params) {
       area(e) += s.area(f);
       if (s.truth(f) >= 0) votes(e, s.truth(f)) += s.area(f);
     }
-    Eigen::VectorXi edge_truth(E);
+    Eigen::VectorXi& edge_truth = edge_truths[i];
+    edge_truth.resize(E);
     for (Eigen::Index e = 0; e < E; ++e) votes.row(e).maxCoeff(&edge_truth(e));
+    edge_shares[i] = area / s.area.sum();
     oracle[i].resize(s.mesh.F.rows());
     for (Eigen::Index f = 0; f < s.mesh.F.rows(); ++f)
       oracle[i](f) = edge_truth(s.skeleton.face_to_edge(f));
@@ -434,7 +435,8 @@ void diagnose(const Family& fam, const PipelineParams& params) {
     // purity (issue 5's test measure): area share of each cluster's majority truth label
     std::printf("%-12s cluster purity (area): %.3f\n", fam.name.c_str(),
                 table.rowwise().maxCoeff().sum() / std::max(table.sum(), 1e-300));
-    if (cl.parts == truth_labels && params.cluster.refine) explain_refinement(fam, hist, cl, params, truth_labels);
+    if (cl.parts == truth_labels && params.cluster.refine)
+      explain_refinement(fam, hist, edge_truths, edge_shares, cl, params, truth_labels);
     int cyclic = 0;
     for (const EdgeHistograms& h : hist) cyclic += h.skeleton_cycles > 0 ? 1 : 0;
     std::printf("%-12s skeletons with a cycle: %d of %zu; tip covariate %s\n", fam.name.c_str(),
@@ -595,7 +597,7 @@ int main(int argc, char** argv) {
   std::uint64_t synth_seed = 7;
   double synth_variation = 1.0;  // SynthFamilyParams::variation
   bool ablation = false, diagnostics = false;
-  std::string diagnose_variant;  // an ablation variant's name: diagnose with its parameters
+  std::function<void(PipelineParams&)> diagnose_change = [](PipelineParams&) {};  // --diagnose-variant
   std::string only;  // run only the ablation variants whose name starts with this
   PipelineParams base;
   for (int i = 1; i < argc; ++i) {
@@ -618,13 +620,15 @@ int main(int argc, char** argv) {
     else if (a == "--diagnose") diagnostics = true;
     else if (a == "--diagnose-variant") {
       diagnostics = true;
-      diagnose_variant = next();
+      const std::string name = next();
       const auto variants = ablation_variants();
-      if (std::none_of(variants.begin(), variants.end(),
-                       [&](const auto& v) { return v.first == diagnose_variant; })) {
-        std::fprintf(stderr, "cosk_results: no ablation variant called '%s'\n", diagnose_variant.c_str());
+      const auto found = std::find_if(variants.begin(), variants.end(),
+                                      [&](const auto& v) { return v.first == name; });
+      if (found == variants.end()) {
+        std::fprintf(stderr, "cosk_results: no ablation variant called '%s'\n", name.c_str());
         return 2;
       }
+      diagnose_change = found->second;
     }
     else if (a == "--kernel") {
       const std::string k = next();
@@ -664,8 +668,7 @@ int main(int argc, char** argv) {
       p.parts = fam.parts;
       if (diagnostics) {
         PipelineParams d = p;
-        for (const auto& [variant, change] : ablation_variants())
-          if (variant == diagnose_variant) change(d);
+        diagnose_change(d);
         diagnose(fam, d);
       }
       print_row(fam.name, fam.consistent ? "default" : "default (proxy)", fam, evaluate(fam, p));

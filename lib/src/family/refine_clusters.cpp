@@ -211,9 +211,7 @@ double pooling_rows(const RefineClustersParams& params, Eigen::Index rows, int c
 Eigen::Index min_cluster_rows(const Eigen::MatrixXd& features, const Eigen::MatrixXd& covariates,
                               const RefineClustersParams& params, Eigen::Index rows, int clusters) {
   const Eigen::Index q = covariates.cols(), full = features.cols() + 1 + q;
-  const double k = pooling_rows(params, rows, clusters);
-  if (!(k >= 1)) return full;
-  if (!(k < static_cast<double>(full))) return 2 + q;
+  const double k = std::min(pooling_rows(params, rows, clusters), static_cast<double>(full));
   return std::max<Eigen::Index>(2 + q, full - static_cast<Eigen::Index>(std::floor(k)));
 }
 
@@ -270,6 +268,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
   check_refine_inputs("refine_clusters", features, labels, clusters, params, covariates);
   const Eigen::MatrixXd design = design_matrix(covariates, n);
   const Eigen::Index min_rows = min_cluster_rows(features, covariates, params, n, clusters);
+  const double pseudo_rows = pooling_rows(params, n, clusters);
 
   Eigen::VectorXi current = labels;
   for (int it = 0; it < params.max_iterations; ++it) {
@@ -277,8 +276,7 @@ Eigen::VectorXi refine_clusters(const Eigen::MatrixXd& features, const Eigen::Ve
     Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(n, clusters);
     for (Eigen::Index r = 0; r < n; ++r) one_hot(r, current(r)) = 1.0;
     const auto components =
-        fit_components(features, design, one_hot, params, static_cast<double>(min_rows),
-                       pooling_rows(params, n, clusters));
+        fit_components(features, design, one_hot, params, static_cast<double>(min_rows), pseudo_rows);
     if (!components) return renumber_by_first_row(current, clusters);
     // Assign: every row to its most likely cluster (ties: the lower index).
     Eigen::VectorXi next = row_argmax(log_weighted_densities(*components, features, design));
@@ -296,12 +294,13 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   const Eigen::MatrixXd design = design_matrix(covariates, n);
   const Eigen::Index min_rows = min_cluster_rows(features, covariates, params, n, clusters);
   const double min_weight = static_cast<double>(min_rows);
+  const double pseudo_rows = pooling_rows(params, n, clusters);
   const double log_2pi_term = half_log_2pi(p);
 
   MixtureFit start{.labels = renumber_by_first_row(labels, clusters)};
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, clusters);  // responsibilities, one-hot at the start
   for (Eigen::Index r = 0; r < n; ++r) R(r, labels(r)) = 1.0;
-  auto components = fit_components(features, design, R, params, min_weight, pooling_rows(params, n, clusters));
+  auto components = fit_components(features, design, R, params, min_weight, pseudo_rows);
   if (!components) {  // a start cluster empty or too small for a covariance: never preferred
     start.log_likelihood = -std::numeric_limits<double>::infinity();
     return start;
@@ -327,7 +326,7 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
   double best = start.log_likelihood, previous = start.log_likelihood;
   int best_iteration = 1;
   for (int it = 2; it <= params.mixture_iterations; ++it) {
-    components = fit_components(features, design, R, params, min_weight, pooling_rows(params, n, clusters));
+    components = fit_components(features, design, R, params, min_weight, pseudo_rows);
     if (!components) break;  // a component is fading away: keep the best valid mixture
     Eigen::MatrixXd next;
     const double total = e_step(*components, next);

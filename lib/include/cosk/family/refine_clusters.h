@@ -142,8 +142,9 @@ MixtureFit mixture_em(const Eigen::MatrixXd& features, const Eigen::VectorXi& la
 /// clusters add nothing. Used to choose among refinements from several starts.
 ///
 /// A non-empty cluster with fewer rows than its covariance and regression need (p + 1 + q, fewer
-/// with pooling: see `refine_clusters`) gives -infinity: its covariance would be degenerate, held up by the regularisation only, so the
-/// partition is not comparable with the ones the refinement fits.
+/// with pooling: see `refine_clusters`) gives -infinity: its covariance would be degenerate,
+/// held up by the regularisation only, so the partition is not comparable with the ones the
+/// refinement fits.
 /// \throws InvalidInput like `refine_clusters`
 double classification_log_likelihood(const Eigen::MatrixXd& features, const Eigen::VectorXi& labels,
                                      int clusters, const RefineClustersParams& params = {},
