@@ -1,3 +1,4 @@
+#include "skeleton/expectations.h"
 #include "skeleton/fixtures.h"
 
 #include <cosk/core/errors.h>
@@ -13,20 +14,9 @@
 #include <vector>
 
 using namespace cosk;
+using test::expect_total_correspondence;
 
 namespace {
-
-void expect_total_correspondence(const Mesh& mesh, const Skeleton& s) {
-  ASSERT_EQ(s.vertex_to_node.size(), mesh.V.rows());
-  std::vector<int> used(static_cast<size_t>(s.nodes.rows()), 0);
-  for (Eigen::Index v = 0; v < s.vertex_to_node.size(); ++v) {
-    ASSERT_GE(s.vertex_to_node(v), 0);
-    ASSERT_LT(s.vertex_to_node(v), s.nodes.rows());
-    ++used[static_cast<size_t>(s.vertex_to_node(v))];
-  }
-  for (int u : used) EXPECT_GT(u, 0);
-}
-
 
 /// The boundary of a plate of unit voxels, `2 holes + 1` long, 3 wide and `thickness` thick, with
 /// `holes` one-voxel holes through it along its middle row: a closed, blocky genus-`holes`

@@ -1,4 +1,5 @@
 #include <cosk/io/read_mesh.h>
+#include "skeleton/expectations.h"
 #include "support/test_data.h"
 
 #include <cosk/core/errors.h>
@@ -15,21 +16,9 @@
 #include <numeric>
 
 using namespace cosk;
+using test::expect_total_correspondence;
 
 namespace {
-
-void expect_total_correspondence(const Mesh& mesh, const Skeleton& s, bool every_node_used = true) {
-  ASSERT_EQ(s.vertex_to_node.size(), mesh.V.rows());
-  std::vector<int> used(static_cast<size_t>(s.nodes.rows()), 0);
-  for (Eigen::Index v = 0; v < s.vertex_to_node.size(); ++v) {
-    ASSERT_GE(s.vertex_to_node(v), 0);
-    ASSERT_LT(s.vertex_to_node(v), s.nodes.rows());
-    ++used[static_cast<size_t>(s.vertex_to_node(v))];
-  }
-  if (every_node_used) {
-    for (size_t n = 0; n < used.size(); ++n) EXPECT_GT(used[n], 0) << "node " << n << " unused";
-  }
-}
 
 double inside_fraction(const Mesh& mesh, const Skeleton& s) {
   const std::vector<bool> in = points_inside_mesh(mesh, s.nodes);
@@ -185,21 +174,9 @@ TEST(ExtractSkeletonContraction, PrincetonMeshesGiveConnectedSkeletonsInside) {
   EXPECT_GE(sum / count, 0.93);
 }
 
-// Every mesh of the six skeleton categories (FourLeg, Human, Octopus, Ant, Hand, Teddy) that has
-// handles: a hand on a hip, touching arms or tentacles. Each handle must stay one skeleton cycle
-// (CGAL's MCF loses the ones of Human 5 and Teddy 163).
+// Each handle of the Princeton meshes that have them stays one skeleton cycle (CGAL's MCF
+// loses the ones of Human 5 and Teddy 163).
 TEST(ExtractSkeletonContraction, PrincetonMeshesWithHandlesKeepEveryHandle) {
-  const std::vector<std::pair<std::string, int>> shapes = {
-      {"Human", 5}, {"Human", 16}, {"Octopus", 121}, {"Octopus", 133}, {"Ant", 93}, {"Hand", 187}, {"Teddy", 163}};
-  for (const auto& [category, id] : shapes) {
-    const auto paths = test::psb_meshes(category, {id});
-    COSK_SKIP_WITHOUT(paths, "Princeton " + category);
-    const Mesh mesh = cosk::read_mesh(paths->front());
-    const std::string name = category + "/" + std::to_string(id);
-    const int genus = (2 - euler_characteristic(mesh)) / 2;
-    ASSERT_GE(genus, 1) << name;
-    const SkeletonTopology t = skeleton_topology(extract_skeleton_contraction(mesh, {.name = name}));
-    EXPECT_TRUE(t.connected()) << name;
-    EXPECT_EQ(t.cycles, genus) << name;
-  }
+  test::expect_princeton_handles_kept(
+      [](const Mesh& mesh, const std::string& name) { return extract_skeleton_contraction(mesh, {.name = name}); });
 }

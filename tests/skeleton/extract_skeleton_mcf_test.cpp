@@ -12,6 +12,7 @@
 #include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/synth/shapes.h>
 
+#include "skeleton/expectations.h"
 #include "support/test_data.h"
 
 #include <gtest/gtest.h>
@@ -209,23 +210,11 @@ TEST(Skeletonizer, ContractionGivesPathOnCapsule) {
   EXPECT_EQ(stats(s).cycles(), 0);
 }
 
-// Every mesh of the six skeleton categories (FourLeg, Human, Octopus, Ant, Hand, Teddy) that has
-// handles: a hand on a hip, touching arms or tentacles. Each handle must stay one skeleton cycle
-// (CGAL's MCF loses the ones of Human 5 and Teddy 163).
+// Each handle of the Princeton meshes that have them stays one skeleton cycle (CGAL's MCF
+// loses the ones of Human 5 and Teddy 163).
 TEST(ExtractSkeletonMcf, PrincetonMeshesWithHandlesKeepEveryHandle) {
-  const std::vector<std::pair<std::string, int>> shapes = {
-      {"Human", 5}, {"Human", 16}, {"Octopus", 121}, {"Octopus", 133}, {"Ant", 93}, {"Hand", 187}, {"Teddy", 163}};
-  for (const auto& [category, id] : shapes) {
-    const auto paths = test::psb_meshes(category, {id});
-    COSK_SKIP_WITHOUT(paths, "Princeton " + category);
-    const Mesh mesh = cosk::read_mesh(paths->front());
-    const std::string name = category + "/" + std::to_string(id);
-    const int genus = (2 - euler_characteristic(mesh)) / 2;
-    ASSERT_GE(genus, 1) << name;
-    const SkeletonTopology t = skeleton_topology(extract_skeleton_mcf(mesh, {.name = name}));
-    EXPECT_TRUE(t.connected()) << name;
-    EXPECT_EQ(t.cycles, genus) << name;
-  }
+  test::expect_princeton_handles_kept(
+      [](const Mesh& mesh, const std::string& name) { return extract_skeleton_mcf(mesh, {.name = name}); });
 }
 
 }  // namespace
