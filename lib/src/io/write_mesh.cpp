@@ -32,6 +32,16 @@ void append_vertices(std::string& out, const Mesh& mesh) {
   }
 }
 
+// "3 a b c": face f as OFF and ASCII PLY write it (without the line end).
+void append_triangle(std::string& out, const Mesh& mesh, Eigen::Index f) {
+  out += "3 ";
+  detail::append_number(out, mesh.F(f, 0));
+  out += ' ';
+  detail::append_number(out, mesh.F(f, 1));
+  out += ' ';
+  detail::append_number(out, mesh.F(f, 2));
+}
+
 }  // namespace
 
 void write_off(const std::filesystem::path& path, const Mesh& mesh) {
@@ -44,12 +54,7 @@ void write_off(const std::filesystem::path& path, const Mesh& mesh) {
   out += " 0\n";
   append_vertices(out, mesh);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    out += "3 ";
-    detail::append_number(out, mesh.F(f, 0));
-    out += ' ';
-    detail::append_number(out, mesh.F(f, 1));
-    out += ' ';
-    detail::append_number(out, mesh.F(f, 2));
+    append_triangle(out, mesh, f);
     out += '\n';
   }
   detail::write_file(path, out);
@@ -72,12 +77,7 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh,
   out += "end_header\n";
   append_vertices(out, mesh);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    out += "3 ";
-    detail::append_number(out, mesh.F(f, 0));
-    out += ' ';
-    detail::append_number(out, mesh.F(f, 1));
-    out += ' ';
-    detail::append_number(out, mesh.F(f, 2));
+    append_triangle(out, mesh, f);
     if (face_colors)
       for (int c = 0; c < 3; ++c) {
         out += ' ';
