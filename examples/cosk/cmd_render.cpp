@@ -90,7 +90,7 @@ void register_render(CLI::App& app, Action& selected) {
   sub->add_option("--size", args->size, "image side, pixels")->check(CLI::Range(16, 4096))->capture_default_str();
   sub->add_flag("--depth-test", args->depth_test, "hide skeleton parts behind the surface (default: on top)");
   sub->add_option("--opacity", args->opacity, "mesh opacity in (0, 1] (default 0.6 with a skeleton, else 1)")
-      ->check(CLI::Range(0.01, 1.0));
+      ->check(finite_number_in(0.01, 1.0));
   sub->add_option("--out", args->out, "output image (.png, or .svg embedding the PNG)")->required();
   add_threads_option(*sub, args->threads);
   sub->callback([&selected, args] {

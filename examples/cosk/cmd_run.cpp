@@ -30,8 +30,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -368,12 +366,12 @@ void register_run(CLI::App& app, Action& selected) {
                   "--parts, say) skips to clustering");
   sub->add_flag("--fail-fast", options->fail_fast, "stop at the first failing shape");
   sub->add_option("--time-budget", options->time_budget, "seconds per shape (0: unlimited)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number_in(0.0));
   sub->add_option("--max-faces", options->max_faces, "largest accepted mesh, in faces");
   sub->add_option("--branch-context", options->branch_context,
                   "mix each edge's histograms with its skeleton branch's, 0 (paper) .. 1 (whole "
                   "branch): for families whose parts are whole branches (bench/ACCURACY.md)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_number_in(0.0, 1.0));
   sub->add_option("--up", options->up,
                   "the family's up axis: the base of the geodesic-distance-to-base descriptor is "
                   "the lowest part along it; 'none' for families not consistently oriented "
@@ -394,15 +392,7 @@ void register_run(CLI::App& app, Action& selected) {
                   "shrink each cluster's covariance in the refinement toward the pooled one, by "
                   "this many mean-sized clusters of pseudo-rows (0: own covariances; small parts "
                   "then need more edges than the features have dimensions)")
-      ->check(CLI::Validator(
-          [](std::string& text) {  // NonNegativeNumber lets "nan" through
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= 0
-                       ? std::string()
-                       : "must be a finite number >= 0, not " + text;
-          },
-          "FINITE >= 0"))
+      ->check(finite_number_in(0.0))
       ->capture_default_str();
   sub->add_option("--max-in-flight", options->max_in_flight,
                   "shapes in their per-shape stages at once (0: unbounded)")

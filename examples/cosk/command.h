@@ -3,8 +3,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace cosk::cli {
@@ -22,6 +26,28 @@ using Registrar = void (*)(CLI::App& app, Action& selected);
 inline void add_threads_option(CLI::App& sub, int& threads) {
   sub.add_option("--threads", threads, "worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
+}
+
+/// A check for a floating-point option: a finite number in [lo, hi]. CLI::Range and
+/// CLI::NonNegativeNumber let "nan" through (every comparison with NaN is false).
+inline CLI::Validator finite_number_in(double lo, double hi = std::numeric_limits<double>::max()) {
+  const auto shortest = [](double x) {  // 0, 0.01, 1: not std::to_string's 0.000000
+    std::ostringstream out;
+    out << x;
+    return out.str();
+  };
+  const bool unbounded = hi == std::numeric_limits<double>::max();
+  const std::string wanted = unbounded ? "a finite number >= " + shortest(lo)
+                                       : "a finite number in [" + shortest(lo) + ", " + shortest(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, wanted](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= lo && v <= hi
+                   ? std::string()
+                   : "must be " + wanted + ", not " + text;
+      },
+      unbounded ? "FINITE >= " + shortest(lo) : "FINITE in [" + shortest(lo) + " - " + shortest(hi) + "]");
 }
 
 /// Runs `body` with at most `threads` worker threads (0: all cores).
