@@ -72,7 +72,8 @@ std::string per_shape_params(const PipelineParams& p) {
     t("mcf.omega_h", m.omega_h)("mcf.omega_p", m.omega_p)("mcf.min_edge", m.min_edge_length)(
         "mcf.max_angle", m.max_triangle_angle)("mcf.area_variation", m.area_variation)(
         "mcf.iterations", m.max_iterations)("mcf.medial", m.medially_centred)(
-        "mcf.separation", m.separation_angle)("mcf.max_cosine", m.max_cosine);
+        "mcf.separation", m.separation_angle)("mcf.max_cosine", m.max_cosine)(
+        "mcf.degeneracy_delay", m.degeneracy_delay);
   } else {
     const ContractionParams& c = p.contraction;
     t("c.wl", c.laplacian_weight)("c.sl", c.laplacian_scale)("c.wl_max", c.max_laplacian_weight)(

@@ -305,6 +305,20 @@ bool should_collapse(const Flow& s, EH e, double min_len) {
   return (m.point(a) - m.point(b)).sqrnorm() < min_len * min_len;
 }
 
+/// Median length of the edges of `m` (no edge deleted yet).
+double median_edge_length(const OMesh& m) {
+  std::vector<double> length;
+  length.reserve(m.n_edges());
+  for (auto e : m.edges()) {
+    const HH h = m.halfedge_handle(e, 0);
+    length.push_back((m.point(m.from_vertex_handle(h)) - m.point(m.to_vertex_handle(h))).norm());
+  }
+  if (length.empty()) return 0.0;
+  const auto mid = length.begin() + static_cast<std::ptrdiff_t>(length.size() / 2);
+  std::nth_element(length.begin(), mid, length.end());
+  return *mid;
+}
+
 /// Collapses short edges to their midpoint, in index order, until none is collapsible.
 int collapse_short_edges(Flow& s, double min_len) {
   OMesh& m = s.m;
@@ -481,7 +495,8 @@ void check_input(const Mesh& mesh, const McfParams& p) {
     throw InvalidInput(with_context(p.name, "skeleton (mcf): face index out of range"));
   if (!(p.omega_h > 0) || !(p.omega_p >= 0) || !(p.min_edge_length > 0) ||
       !(p.min_edge_length < 1) || !(p.max_triangle_angle > 60 && p.max_triangle_angle < 180) ||
-      !(p.area_variation >= 0) || p.max_iterations < 1 || !(p.max_cosine > 0 && p.max_cosine < 1))
+      !(p.area_variation >= 0) || p.max_iterations < 1 || !(p.max_cosine > 0 && p.max_cosine < 1) ||
+      p.degeneracy_delay < 0)
     throw InvalidInput(with_context(p.name, "skeleton (mcf): parameter out of range"));
 }
 
@@ -535,11 +550,18 @@ Skeleton extract_skeleton_mcf(const Mesh& mesh, const McfParams& p) {
   if (!(original_area > 0))
     throw InvalidInput(with_context(p.name, "skeleton (mcf): mesh has zero area"));
   double last_area = 0;
+  // An input within a factor of two of the working resolution (median edge below twice
+  // min_edge_length: the first steps take most of its edges below it) is coarsened to it before
+  // the first step, and the degeneracy test waits `degeneracy_delay` steps (see McfParams).
+  // Coarser inputs (every Princeton mesh: median 2.3-10 x min_edge_length) take CGAL's path.
+  const bool fine_input = median_edge_length(s.m) < 2.0 * p.min_edge_length;
+  if (fine_input) collapse_short_edges(s, p.min_edge_length);
+  const int delay = fine_input ? p.degeneracy_delay : 0;
   for (int it = 0; it < p.max_iterations; ++it) {
     contract_geometry(s, p);
     collapse_short_edges(s, p.min_edge_length);
     split_flat_triangles(s, alpha, 10);
-    detect_degeneracies(s, p.min_edge_length);
+    if (it >= delay) detect_degeneracies(s, p.min_edge_length);
     const double area = total_area(s.m);
     if (!std::isfinite(area))
       throw SolverError(with_context(p.name, "mean curvature flow diverged"));

@@ -25,14 +25,28 @@ struct McfParams {
   double max_cosine = 0.999;          ///< corner cosines clamped to [-max, max] before cot, and
                                       ///< negative cotangents set to 0 (weights stay >= 0)
   bool keep_nodes_inside = true;      ///< move nodes that end outside the shape back in (below)
+  /// On a fine input (median edge below 2 x `min_edge_length`), contraction steps before the
+  /// degeneracy test starts, count; 0: from the first step, as CGAL (coarser inputs always).
+  /// Why: on such a mesh the first steps take most edges below `min_edge_length` and the first
+  /// remeshing collapses them at once; the short edges the link condition keeps leave faceless
+  /// cycles that the disk test takes for collapsed tubes, and the vertices fixed there, before
+  /// the surface has contracted, become spurious branches. Measured (`skeleton_quality --method
+  /// mcf`, bench/ACCURACY.md "Skeletons of fine meshes"): Princeton Plier 201 (4 leaves)
+  /// Loop-subdivided to 143k / 574k faces had 7 / 129 leaves on CGAL's path (CGAL's own MCF:
+  /// 105 at 574k); with the coarsening first and 2 steps' delay, 4 / 4.
+  int degeneracy_delay = 2;
   std::string name;                   ///< shape name used in error messages
 };
 
 /// Extracts a curve skeleton by mean curvature flow.
 ///
-/// Each iteration solves the implicit step min ||L V'||^2 + w_H^2 ||V' - V||^2 +
-/// w_P^2 ||V' - P||^2 (cotangent Laplacian L of the current mesh with CGAL's clamped,
-/// non-negative weights; medial points P; vertices already fixed are constants). The normal
+/// A fine input (median edge below 2 x `min_edge_length`) is first coarsened to the working
+/// resolution (the edge collapses below, before any contraction), so that the first step does
+/// not run on edges the first remeshing discards, and its degeneracy test waits
+/// `degeneracy_delay` steps. Each iteration then solves the implicit step
+/// min ||L V'||^2 + w_H^2 ||V' - V||^2 + w_P^2 ||V' - P||^2 (cotangent Laplacian L of the
+/// current mesh with CGAL's clamped, non-negative weights; medial points P; vertices already
+/// fixed are constants). The normal
 /// equations (L^T L + D) V' = D b are solved in their equivalent quasi-definite augmented form
 /// [[-I, L], [L^T, D]] with Eigen::SimplicialLDLT: same solution, 1-ring instead of 2-ring
 /// sparsity, so less fill. Only original vertices with a medial point are attracted (vertices
