@@ -6,6 +6,11 @@
 //     -> table: time ratio, leaves, cycles vs genus, nodes inside, symmetric distance to CGAL
 //        (and the same table for the mesh-contraction skeleton, compared with CGAL's MCF)
 //
+// COSK_SKELETON_BENCH_SUBDIVIDE=N adds every Princeton mesh Loop-subdivided N times (4^N x the
+// faces): a skeleton should not depend on the mesh's resolution. E.g. Plier 201 at 574k faces:
+//   COSK_PSB_DIR=/tmp/psb COSK_SKELETON_BENCH_MESHES=Plier/201 COSK_SKELETON_BENCH_SUBDIVIDE=3
+//   build/bench/bench_skeleton --benchmark_filter=NONE     (both on one line)
+//
 // Before the Google Benchmark runs, a table of quality measures is printed (one run per mesh
 // and method; set COSK_SKELETON_BENCH_TABLE=0 to skip it).
 
@@ -20,6 +25,8 @@
 #include <cosk/skeleton/resample_skeleton.h>
 #include <cosk/skeleton/skeleton_topology.h>
 #include <cosk/synth/shapes.h>
+
+#include "../tests/support/loop_subdivision.h"
 
 #include <benchmark/benchmark.h>
 #include <oneapi/tbb/global_control.h>
@@ -91,6 +98,12 @@ std::vector<Shape> princeton_shapes() {
       const std::string name = cat + "/" + std::to_string(id);
       try {
         shapes.push_back({name, validate_mesh(read_mesh(p), name)});
+        // COSK_SKELETON_BENCH_SUBDIVIDE=N: also the mesh Loop-subdivided N times (4^N x the faces)
+        if (const char* n = std::getenv("COSK_SKELETON_BENCH_SUBDIVIDE"); n && std::atoi(n) > 0) {
+          Mesh fine = shapes.back().mesh;
+          for (int k = 0; k < std::atoi(n); ++k) fine = test::loop_subdivided(fine);
+          shapes.push_back({name + " x" + std::to_string(fine.F.rows() / shapes.back().mesh.F.rows()), std::move(fine)});
+        }
       } catch (const std::exception& e) {
         std::fprintf(stderr, "skipping %s: %s\n", name.c_str(), e.what());
       }
