@@ -99,9 +99,10 @@ std::vector<Shape> princeton_shapes() {
       try {
         shapes.push_back({name, validate_mesh(read_mesh(p), name)});
         // COSK_SKELETON_BENCH_SUBDIVIDE=N: also the mesh Loop-subdivided N times (4^N x the faces)
-        if (const char* n = std::getenv("COSK_SKELETON_BENCH_SUBDIVIDE"); n && std::atoi(n) > 0) {
+        const char* steps = std::getenv("COSK_SKELETON_BENCH_SUBDIVIDE");
+        if (const int n = steps ? std::atoi(steps) : 0; n > 0) {
           Mesh fine = shapes.back().mesh;
-          for (int k = 0; k < std::atoi(n); ++k) fine = test::loop_subdivided(fine);
+          for (int k = 0; k < n; ++k) fine = test::loop_subdivided(fine);
           shapes.push_back({name + " x" + std::to_string(fine.F.rows() / shapes.back().mesh.F.rows()), std::move(fine)});
         }
       } catch (const std::exception& e) {
